@@ -1,0 +1,31 @@
+// Structure-of-arrays store of clumps (rigid bodies). A single sphere is a
+// one-element clump and goes through exactly the same code path.
+#pragma once
+
+#include "engine/types.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace regolith {
+
+struct ClumpStore {
+  std::vector<Vec3> position;          // centre of mass, world frame, m
+  std::vector<Quat> orientation;       // body (principal) frame to world
+  std::vector<Vec3> velocity;          // m/s
+  std::vector<Vec3> angular_velocity;  // world frame, rad/s
+  std::vector<double> mass;            // kg
+  std::vector<Vec3> inertia;           // principal moments, kg m^2
+  std::vector<Vec3> force;             // N, excluding gravity
+  std::vector<Vec3> torque;            // about the centre of mass, N m
+  std::vector<std::uint8_t> fixed;     // 1: never moves
+  std::vector<TemplateId> shape;
+  std::vector<ElementId> first_element;
+  std::vector<std::uint32_t> element_count;
+  /// Periodic images crossed so far: unwrapped position = position + image * box length.
+  std::vector<Image> image;
+
+  std::size_t size() const { return position.size(); }
+};
+
+}  // namespace regolith

@@ -1,0 +1,42 @@
+// Structure-of-arrays store of candidate contacts (element pairs within the
+// Verlet cut-off), rebuilt by kernels/neighbor_list and read by the force pass.
+// A pair is kept once, with first < second. Rows are contiguous by `first` and
+// sorted by (second, image_key) inside a row, which is what lets contact history
+// be matched across rebuilds by a merge of sorted keys.
+#pragma once
+
+#include "engine/types.hpp"
+#include "kernels/contact_law.hpp"
+
+#include <vector>
+
+namespace regolith {
+
+struct ContactStore {
+  std::vector<ElementId> first;
+  std::vector<ElementId> second;
+  /// Added to the stored position of `second` to get the image that touches `first`.
+  std::vector<Vec3> image_offset;
+  /// Relative periodic image of the pair in unwrapped coordinates. Invariant when
+  /// a clump is wrapped back into the box, so it keys history together with the
+  /// element ids: a pair touching directly and through an image at once holds
+  /// two contacts with two histories.
+  std::vector<Image> image_key;
+  std::vector<ContactHistory> history;
+
+  /// Pairs whose first element is e: [row_start[e], row_start[e+1]).
+  std::vector<ContactId> row_start;
+  /// Pairs whose second element is e: column_pairs[column_start[e] .. column_start[e+1]).
+  std::vector<ContactId> column_start;
+  std::vector<ContactId> column_pairs;
+
+  /// Outputs of the pair pass, one slot per pair: the force on `first` (second
+  /// gets minus it) and each element's torque about its own centre.
+  std::vector<Vec3> force_on_first;
+  std::vector<Vec3> torque_on_first;
+  std::vector<Vec3> torque_on_second;
+
+  std::size_t size() const { return first.size(); }
+};
+
+}  // namespace regolith

@@ -1,0 +1,28 @@
+// Run parameters of a simulation, SI units throughout. Validated by
+// Simulation::initialize(), which names the offending parameter.
+#pragma once
+
+#include "engine/types.hpp"
+#include "kernels/contact_models.hpp"
+
+#include <string>
+
+namespace regolith {
+
+struct SimulationParams {
+  double time_step = 1.0e-6;                   // s
+  Vec3 gravity = Vec3(0.0, 0.0, -9.81);        // m/s^2
+  std::string contact_model = "linear";        // a name in kernels/contact_models.hpp
+  ContactParams contact{};                     // Table 3 of the paper by default
+  /// Verlet skin, m. 0 picks 0.2 x the smallest element radius.
+  double skin = 0.0;
+  /// Initial overlaps deeper than this fraction of the smaller radius are refused.
+  double max_initial_overlap = 0.01;
+  /// Refuse time steps above this fraction of the single-contact stability limit.
+  double max_time_step_fraction = 1.0;
+  /// Warn above this fraction: many simultaneous contacts stiffen an element.
+  double warn_time_step_fraction = 0.5;
+  int threads = 0;  // 0: all hardware threads
+};
+
+}  // namespace regolith

@@ -1,0 +1,288 @@
+#include "engine/simulation.hpp"
+
+#include "engine/integrator.hpp"
+#include "kernels/reduction.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <sstream>
+
+namespace regolith {
+namespace {
+
+void require(bool ok, const std::string& what) {
+  if (!ok) throw SetupError(what);
+}
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+}  // namespace
+
+Simulation::Simulation(SimulationParams params)
+    : params_(std::move(params)),
+      exec_(params_.threads),
+      warn_([](const std::string& m) { std::cerr << "regolith: warning: " << m << "\n"; }) {}
+
+TemplateId Simulation::add_template(ClumpTemplate shape) {
+  require(!initialized_, "add_template: the system is already initialized");
+  require(shape.size() > 0 && shape.mass > 0.0 && (shape.inertia.array() > 0.0).all(),
+          "add_template: a template needs spheres, a positive mass and positive principal moments");
+  templates_.push_back(std::move(shape));
+  return static_cast<TemplateId>(templates_.size() - 1);
+}
+
+ClumpId Simulation::add_clump(TemplateId shape, const ClumpInit& init) {
+  require(!initialized_, "add_clump: the system is already initialized");
+  require(shape < templates_.size(), "add_clump: unknown template " + std::to_string(shape));
+  require(init.position.allFinite() && init.velocity.allFinite() && init.angular_velocity.allFinite(),
+          "add_clump: non-finite position or velocity for clump " + std::to_string(clumps_.size()));
+  const ClumpTemplate& t = templates_[shape];
+  const auto id = static_cast<ClumpId>(clumps_.size());
+  clumps_.position.push_back(init.position);
+  clumps_.orientation.push_back(init.orientation.normalized());
+  clumps_.velocity.push_back(init.fixed ? Vec3::Zero() : init.velocity);
+  clumps_.angular_velocity.push_back(init.fixed ? Vec3::Zero() : init.angular_velocity);
+  clumps_.mass.push_back(t.mass);
+  clumps_.inertia.push_back(t.inertia);
+  clumps_.force.push_back(Vec3::Zero());
+  clumps_.torque.push_back(Vec3::Zero());
+  clumps_.fixed.push_back(init.fixed ? 1 : 0);
+  clumps_.shape.push_back(shape);
+  clumps_.first_element.push_back(static_cast<ElementId>(elements_.size()));
+  clumps_.element_count.push_back(static_cast<std::uint32_t>(t.size()));
+  clumps_.image.push_back(Image::Zero());
+  const Mat3 r = clumps_.orientation.back().toRotationMatrix();
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    elements_.position.push_back(init.position + r * t.offsets[k]);
+    elements_.radius.push_back(t.radii[k]);
+    elements_.owner.push_back(id);
+    elements_.body_offset.push_back(t.offsets[k]);
+    elements_.force.push_back(Vec3::Zero());
+    elements_.torque.push_back(Vec3::Zero());
+  }
+  return id;
+}
+
+std::size_t Simulation::add_wall(Wall wall) {
+  require(!initialized_, "add_wall: the system is already initialized");
+  require(wall.point.allFinite() && wall.normal.allFinite() && wall.normal.norm() > 0.0,
+          "boundary '" + wall.name + "': point and normal must be finite, normal non-zero");
+  require((wall.lo.array() <= wall.hi.array()).all(), "boundary '" + wall.name + "': lo must not exceed hi");
+  wall.normal.normalize();
+  walls_.push_back(std::move(wall));
+  return walls_.size() - 1;
+}
+
+void Simulation::set_periodic(int axis, double lo, double hi) {
+  require(!initialized_, "set_periodic: the system is already initialized");
+  require(axis >= 0 && axis < 3, "set_periodic: axis must be 0, 1 or 2");
+  const char* names[] = {"periodic.x", "periodic.y", "periodic.z"};
+  require(std::isfinite(lo) && std::isfinite(hi) && hi > lo,
+          std::string(names[axis]) + ": need min < max (got [" + num(lo) + ", " + num(hi) + "])");
+  box_.periodic[axis] = true;
+  box_.lo[axis] = lo;
+  box_.hi[axis] = hi;
+}
+
+void Simulation::set_fixed(ClumpId clump, bool fixed) {
+  clumps_.fixed.at(clump) = fixed ? 1 : 0;
+  if (fixed) {
+    clumps_.velocity[clump].setZero();
+    clumps_.angular_velocity[clump].setZero();
+  }
+}
+
+void Simulation::validate() const {
+  const SimulationParams& p = params_;
+  const ContactParams& c = p.contact;
+  require(std::isfinite(p.time_step) && p.time_step > 0.0, "time_step must be > 0 (got " + num(p.time_step) + ")");
+  require(p.gravity.allFinite(), "gravity must be finite");
+  require(std::isfinite(c.kn) && c.kn > 0.0, "contact.kn must be > 0 N/m (got " + num(c.kn) + ")");
+  require(std::isfinite(c.kt) && c.kt >= 0.0, "contact.kt must be >= 0 N/m (got " + num(c.kt) + ")");
+  require(std::isfinite(c.cn) && c.cn >= 0.0, "contact.cn must be >= 0 kg/s (got " + num(c.cn) + ")");
+  require(std::isfinite(c.ct) && c.ct >= 0.0, "contact.ct must be >= 0 kg/s (got " + num(c.ct) + ")");
+  require(std::isfinite(c.friction) && c.friction >= 0.0,
+          "contact.friction must be >= 0 (got " + num(c.friction) + ")");
+  require(p.skin >= 0.0 && std::isfinite(p.skin), "skin must be >= 0 m (got " + num(p.skin) + ")");
+  require(model_ != nullptr, "contact.model: unknown model '" + p.contact_model + "'");
+  require(!clumps_.position.empty(), "the system has no clumps");
+}
+
+void Simulation::initialize() {
+  require(!initialized_, "initialize: already initialized");
+  model_ = find_contact_model(params_.contact_model);
+  validate();
+
+  std::vector<ClumpTemplate> used;
+  std::vector<std::uint8_t> seen(templates_.size(), 0);
+  for (TemplateId t : clumps_.shape)
+    if (!seen[t]) {
+      seen[t] = 1;
+      used.push_back(templates_[t]);
+    }
+  stability_ = time_step_limit(used, params_.contact);
+  if (params_.time_step > params_.max_time_step_fraction * stability_.time_step)
+    throw SetupError("time_step " + num(params_.time_step) + " s is above the stability limit " +
+                     num(stability_.time_step) + " s set by the " + stability_.reason +
+                     "; reduce time_step or soften/undamp the contact");
+  if (params_.time_step > params_.warn_time_step_fraction * stability_.time_step)
+    warn_("time_step " + num(params_.time_step) + " s is " +
+          num(params_.time_step / stability_.time_step) +
+          " of the single-contact stability limit (" + stability_.reason +
+          "); elements with several contacts may go unstable");
+
+  double r_min = elements_.radius[0];
+  for (double r : elements_.radius) r_min = std::min(r_min, r);
+  skin_ = params_.skin > 0.0 ? params_.skin : 0.2 * r_min;
+
+  for (int a = 0; a < 3; ++a) {
+    if (!box_.periodic[a]) continue;
+    for (const ClumpTemplate& t : used)
+      if (2.0 * t.bounding_radius() > box_.length(a)) {
+        warn_("a clump (" + num(2.0 * t.bounding_radius()) + " m across) is larger than the periodic length " +
+              num(box_.length(a)) + " m along axis " + std::to_string(a) +
+              ": it cannot touch its own image (same-clump pairs are excluded)");
+        break;
+      }
+  }
+
+  const std::size_t n = elements_.size();
+  wall_force_.assign(walls_.size() * n, Vec3::Zero());
+  wall_torque_.assign(walls_.size() * n, Vec3::Zero());
+  wall_history_.assign(walls_.size() * n, ContactHistory{});
+  wall_active_.assign(walls_.size(), 1);
+  initialized_ = true;
+  rebuild_contacts();
+  check_initial_overlaps();
+  compute_forces();
+}
+
+BodyView Simulation::body_view() const {
+  return {elements_.position, elements_.radius, elements_.owner,
+          clumps_.position,   clumps_.velocity, clumps_.angular_velocity};
+}
+
+void Simulation::check_initial_overlaps() const {
+  const double tol = params_.max_initial_overlap;
+  for (std::size_t p = 0; p < contacts_.size(); ++p) {
+    const ElementId i = contacts_.first[p];
+    const ElementId j = contacts_.second[p];
+    const double dist = (elements_.position[j] + contacts_.image_offset[p] - elements_.position[i]).norm();
+    const double overlap = elements_.radius[i] + elements_.radius[j] - dist;
+    const double limit = tol * std::min(elements_.radius[i], elements_.radius[j]);
+    if (overlap > limit)
+      throw SetupError("initial placement: elements " + std::to_string(i) + " (clump " +
+                       std::to_string(elements_.owner[i]) + ") and " + std::to_string(j) + " (clump " +
+                       std::to_string(elements_.owner[j]) + ") overlap by " + num(overlap) + " m, more than " +
+                       num(tol) + " of the smaller radius");
+  }
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    if (!walls_[w].active(time_)) continue;
+    for (std::size_t e = 0; e < elements_.size(); ++e) {
+      ContactGeometry g{};
+      if (walls_[w].touch(elements_.position[e], elements_.radius[e], g) &&
+          g.overlap > tol * elements_.radius[e])
+        throw SetupError("initial placement: element " + std::to_string(e) + " (clump " +
+                         std::to_string(elements_.owner[e]) + ") overlaps boundary '" + walls_[w].name + "' by " +
+                         num(g.overlap) + " m");
+    }
+  }
+}
+
+void Simulation::rebuild_contacts() {
+  // Bring clumps back into the periodic box; their image counts keep the
+  // unwrapped positions (and with them the history keys) unchanged.
+  if (box_.any()) {
+    for (std::size_t c = 0; c < clumps_.size(); ++c) {
+      const Image w = box_.wrap_count(clumps_.position[c]);
+      if (w.isZero()) continue;
+      clumps_.position[c] -= box_.offset(w);
+      clumps_.image[c] += w;
+    }
+    place_elements(exec_, clumps_, elements_);
+  }
+  const NeighborInput in{elements_.position, elements_.radius, elements_.owner, clumps_.image};
+  build_contact_list(exec_, in, box_, skin_, grid_, contacts_, spare_contacts_);
+  std::swap(contacts_, spare_contacts_);
+  position_at_rebuild_ = elements_.position;
+  ++rebuilds_;
+}
+
+double Simulation::max_displacement_squared() const {
+  return exec_.chunked_reduce(
+      elements_.size(), 0.0,
+      [&](std::size_t e) { return (elements_.position[e] - position_at_rebuild_[e]).squaredNorm(); },
+      [](double a, double b) { return std::max(a, b); });
+}
+
+void Simulation::compute_forces() {
+  const BodyView body = body_view();
+  const double dt = params_.time_step;
+  model_->pair_pass(exec_, body, params_.contact, dt, contacts_);
+  const std::size_t n = elements_.size();
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    const bool active = walls_[w].active(time_);
+    if (!active && wall_active_[w]) {
+      std::fill_n(wall_history_.begin() + static_cast<std::ptrdiff_t>(w * n), n, ContactHistory{});
+    }
+    wall_active_[w] = active ? 1 : 0;
+    if (!active) continue;
+    const std::size_t at = w * n;
+    model_->wall_pass(exec_, body, walls_[w], params_.contact, dt,
+                      WallSlots{std::span(wall_force_).subspan(at, n), std::span(wall_torque_).subspan(at, n),
+                                std::span(wall_history_).subspan(at, n)});
+  }
+  reduce_to_elements(exec_, contacts_, WallForces{wall_force_, wall_torque_, wall_active_}, elements_.force,
+                     elements_.torque);
+  reduce_to_clumps(exec_, elements_.position, elements_.force, elements_.torque, clumps_.position,
+                   ClumpRanges{clumps_.first_element, clumps_.element_count}, clumps_.force, clumps_.torque);
+}
+
+void Simulation::step(std::size_t count) {
+  require(initialized_, "step: call initialize() first");
+  const double dt = params_.time_step;
+  const double half_skin_sq = 0.25 * skin_ * skin_;
+  for (std::size_t k = 0; k < count; ++k) {
+    half_kick(exec_, clumps_, params_.gravity, 0.5 * dt);
+    drift(exec_, clumps_, dt);
+    place_elements(exec_, clumps_, elements_);
+    time_ = static_cast<double>(steps_ + 1) * dt;
+    if (max_displacement_squared() > half_skin_sq) rebuild_contacts();
+    compute_forces();
+    half_kick(exec_, clumps_, params_.gravity, 0.5 * dt);
+    ++steps_;
+  }
+}
+
+double Simulation::translational_kinetic_energy(ClumpId c) const {
+  return 0.5 * clumps_.mass[c] * clumps_.velocity[c].squaredNorm();
+}
+
+double Simulation::rotational_kinetic_energy(ClumpId c) const {
+  const Vec3 w_body = clumps_.orientation[c].conjugate() * clumps_.angular_velocity[c];
+  return 0.5 * w_body.dot(clumps_.inertia[c].cwiseProduct(w_body));
+}
+
+Vec3 Simulation::angular_momentum(ClumpId c) const {
+  const Vec3 w_body = clumps_.orientation[c].conjugate() * clumps_.angular_velocity[c];
+  return clumps_.orientation[c] * clumps_.inertia[c].cwiseProduct(w_body);
+}
+
+double Simulation::kinetic_energy() const {
+  return exec_.deterministic_sum(clumps_.size(), 0.0, [&](std::size_t c) {
+    const auto id = static_cast<ClumpId>(c);
+    return translational_kinetic_energy(id) + rotational_kinetic_energy(id);
+  });
+}
+
+std::size_t Simulation::touching_pairs() const {
+  std::size_t count = 0;
+  for (std::size_t p = 0; p < contacts_.size(); ++p) count += contacts_.force_on_first[p].squaredNorm() > 0.0;
+  return count;
+}
+
+}  // namespace regolith

@@ -1,0 +1,119 @@
+// The engine's entry point for programs that embed regolith: build a system of
+// clump templates, clumps and walls, set parameters, initialize (validation,
+// first contact list, first forces), step, read state. It composes the stores,
+// the contact detector, the force passes and the integrator; the step pipeline
+// is the paper's Table 2 (see docs/architecture.md).
+#pragma once
+
+#include "engine/clump_store.hpp"
+#include "engine/clump_template.hpp"
+#include "engine/contact_store.hpp"
+#include "engine/element_store.hpp"
+#include "engine/parallel.hpp"
+#include "engine/parameters.hpp"
+#include "engine/stability.hpp"
+#include "kernels/neighbor_list.hpp"
+#include "kernels/periodic_box.hpp"
+#include "kernels/wall.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace regolith {
+
+/// Thrown for a set-up that must not run (bad parameter, unstable time step,
+/// overlapping placement); the message names the parameter or the elements.
+struct SetupError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct ClumpInit {
+  Vec3 position = Vec3::Zero();           // centre of mass, m
+  Quat orientation = Quat::Identity();    // principal body frame to world
+  Vec3 velocity = Vec3::Zero();           // m/s
+  Vec3 angular_velocity = Vec3::Zero();   // world frame, rad/s
+  bool fixed = false;
+};
+
+class Simulation {
+ public:
+  explicit Simulation(SimulationParams params = {});
+
+  // --- building the system (before initialize) ---
+  TemplateId add_template(ClumpTemplate shape);
+  ClumpId add_clump(TemplateId shape, const ClumpInit& init);
+  std::size_t add_wall(Wall wall);
+  void set_periodic(int axis, double lo, double hi);
+  /// Receives warnings (e.g. a time step close to the stability limit); the default prints to stderr.
+  void set_warning_handler(std::function<void(const std::string&)> handler) { warn_ = std::move(handler); }
+
+  /// Validates everything, builds the first contact list, computes the first forces.
+  void initialize();
+
+  // --- running ---
+  void step(std::size_t count = 1);
+  /// Fixes or frees a clump (a fixed clump keeps zero velocity).
+  void set_fixed(ClumpId clump, bool fixed);
+  void remove_wall_at(std::size_t wall, double time) { walls_.at(wall).remove_at = time; }
+
+  // --- reading state ---
+  const SimulationParams& params() const { return params_; }
+  double time() const { return time_; }
+  std::uint64_t steps_done() const { return steps_; }
+  std::uint64_t rebuilds() const { return rebuilds_; }
+  const ClumpStore& clumps() const { return clumps_; }
+  const ElementStore& elements() const { return elements_; }
+  const ContactStore& contacts() const { return contacts_; }
+  const std::vector<ClumpTemplate>& templates() const { return templates_; }
+  const std::vector<Wall>& walls() const { return walls_; }
+  const PeriodicBox& periodic_box() const { return box_; }
+  const StabilityLimit& stability() const { return stability_; }
+  double skin() const { return skin_; }
+
+  double kinetic_energy() const;
+  double translational_kinetic_energy(ClumpId c) const;
+  double rotational_kinetic_energy(ClumpId c) const;
+  Vec3 angular_momentum(ClumpId c) const;  // world frame, about the clump's centre of mass
+  /// Pairs currently overlapping.
+  std::size_t touching_pairs() const;
+
+ private:
+  void validate() const;
+  void rebuild_contacts();
+  void compute_forces();
+  double max_displacement_squared() const;
+  void check_initial_overlaps() const;
+  BodyView body_view() const;
+
+  SimulationParams params_;
+  Executor exec_;
+  const ContactModelEntry* model_ = nullptr;
+  std::function<void(const std::string&)> warn_;
+
+  std::vector<ClumpTemplate> templates_;
+  ClumpStore clumps_;
+  ElementStore elements_;
+  std::vector<Wall> walls_;
+  PeriodicBox box_;
+
+  ContactStore contacts_;
+  ContactStore spare_contacts_;  // the previous list, reused as the next build target
+  CellGrid grid_;
+  std::vector<Vec3> position_at_rebuild_;
+
+  std::vector<Vec3> wall_force_, wall_torque_;
+  std::vector<ContactHistory> wall_history_;
+  std::vector<std::uint8_t> wall_active_;
+
+  StabilityLimit stability_;
+  double skin_ = 0.0;
+  double time_ = 0.0;
+  std::uint64_t steps_ = 0;
+  std::uint64_t rebuilds_ = 0;
+  bool initialized_ = false;
+};
+
+}  // namespace regolith

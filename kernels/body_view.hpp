@@ -1,0 +1,30 @@
+// Read-only spans of element and clump state that the force kernels need. Plain
+// views over the engine's structure-of-arrays stores: kernels never see the
+// stores themselves.
+#pragma once
+
+#include "engine/types.hpp"
+
+#include <span>
+
+namespace regolith {
+
+struct BodyView {
+  std::span<const Vec3> element_position;
+  std::span<const double> element_radius;
+  std::span<const ClumpId> element_owner;
+  std::span<const Vec3> clump_position;
+  std::span<const Vec3> clump_velocity;
+  std::span<const Vec3> clump_angular_velocity;
+
+  /// Velocity of the material point at world position p of the clump owning e,
+  /// where arm = p - clump centre.
+  Vec3 point_velocity(ElementId e, const Vec3& arm) const {
+    const ClumpId c = element_owner[e];
+    return clump_velocity[c] + clump_angular_velocity[c].cross(arm);
+  }
+  /// Vector from the owner's centre of mass to the element centre.
+  Vec3 element_arm(ElementId e) const { return element_position[e] - clump_position[element_owner[e]]; }
+};
+
+}  // namespace regolith

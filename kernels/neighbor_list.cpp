@@ -1,0 +1,216 @@
+#include "kernels/neighbor_list.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+namespace regolith {
+namespace {
+
+struct Candidate {
+  ElementId second;
+  Image key;
+  Vec3 offset;
+};
+
+bool key_less(ElementId a_second, const Image& a_key, ElementId b_second, const Image& b_key) {
+  if (a_second != b_second) return a_second < b_second;
+  for (int k = 0; k < 3; ++k)
+    if (a_key[k] != b_key[k]) return a_key[k] < b_key[k];
+  return false;
+}
+
+// Fixed chunks so that the concatenation order, and hence the list, is the same
+// for any thread count.
+constexpr std::size_t kChunk = 2048;
+
+}  // namespace
+
+void bin_elements(const NeighborInput& in, const PeriodicBox& box, double min_cell_size, CellGrid& grid) {
+  const std::size_t n = in.position.size();
+  Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
+  Vec3 hi = Vec3::Constant(std::numeric_limits<double>::lowest());
+  for (std::size_t e = 0; e < n; ++e) {
+    lo = lo.cwiseMin(in.position[e]);
+    hi = hi.cwiseMax(in.position[e]);
+  }
+  if (n == 0) lo = hi = Vec3::Zero();
+  if (!lo.allFinite() || !hi.allFinite())
+    throw std::runtime_error("contact detection: an element position is not finite (the run has blown up)");
+
+  // Keep the grid at most a few cells per element, whatever the spread of the
+  // elements (a few escaping grains must not allocate a huge empty grid).
+  const double max_cells = 8.0 * static_cast<double>(n) + 64.0;
+  double cell = min_cell_size;
+  for (int attempt = 0; attempt < 64; ++attempt) {
+    double total = 1.0;
+    for (int a = 0; a < 3; ++a) {
+      const double extent = box.periodic[a] ? box.length(a) : hi[a] - lo[a];
+      total *= std::max(1.0, std::floor(extent / cell));
+    }
+    if (total <= max_cells) break;
+    cell *= 1.5;
+  }
+  for (int a = 0; a < 3; ++a) {
+    if (box.periodic[a]) {
+      const double length = box.length(a);
+      grid.origin[a] = box.lo[a];
+      grid.dims[a] = std::max(1, static_cast<int>(std::floor(length / cell)));
+      grid.cell_size[a] = length / grid.dims[a];
+      // A box thinner than the cut-off needs offsets beyond the next image.
+      grid.reach[a] = std::max(1, static_cast<int>(std::ceil(min_cell_size / grid.cell_size[a] - 1e-12)));
+    } else {
+      const double extent = hi[a] - lo[a];
+      grid.origin[a] = lo[a];
+      grid.dims[a] = std::max(1, static_cast<int>(std::floor(extent / cell)));
+      grid.cell_size[a] = std::max(extent / grid.dims[a], cell);
+      grid.reach[a] = 1;
+    }
+  }
+
+  const std::size_t cells = static_cast<std::size_t>(grid.dims[0]) * grid.dims[1] * grid.dims[2];
+  grid.cell_of.resize(n);
+  grid.wrap.resize(n);
+  grid.cell_start.assign(cells + 1, 0);
+  for (std::size_t e = 0; e < n; ++e) {
+    const Image w = box.wrap_count(in.position[e]);
+    const Vec3 x = in.position[e] - box.offset(w);
+    std::array<int, 3> c{};
+    for (int a = 0; a < 3; ++a) {
+      const int raw = static_cast<int>(std::floor((x[a] - grid.origin[a]) / grid.cell_size[a]));
+      c[a] = std::clamp(raw, 0, grid.dims[a] - 1);
+    }
+    grid.wrap[e] = w;
+    grid.cell_of[e] = static_cast<CellId>((static_cast<std::size_t>(c[2]) * grid.dims[1] + c[1]) * grid.dims[0] + c[0]);
+    ++grid.cell_start[grid.cell_of[e] + 1];
+  }
+  std::partial_sum(grid.cell_start.begin(), grid.cell_start.end(), grid.cell_start.begin());
+  grid.sorted.resize(n);
+  std::vector<std::uint32_t> fill(grid.cell_start.begin(), grid.cell_start.end() - 1);
+  for (std::size_t e = 0; e < n; ++e) grid.sorted[fill[grid.cell_of[e]]++] = static_cast<ElementId>(e);
+}
+
+void build_contact_list(const Executor& exec, const NeighborInput& in, const PeriodicBox& box, double skin,
+                        CellGrid& grid, const ContactStore& previous, ContactStore& fresh) {
+  const std::size_t n = in.position.size();
+  if (n >= std::numeric_limits<ElementId>::max())
+    throw std::runtime_error("contact detection: too many elements (" + std::to_string(n) + ")");
+  double max_radius = 0.0;
+  for (double r : in.radius) max_radius = std::max(max_radius, r);
+  bin_elements(in, box, 2.0 * max_radius + skin, grid);
+
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<std::vector<Candidate>> found(chunks);
+  std::vector<std::vector<ContactId>> row_len(chunks);
+
+  exec.for_each(chunks, 1, [&](std::size_t chunk) {
+    auto& out = found[chunk];
+    auto& lens = row_len[chunk];
+    const std::size_t begin = chunk * kChunk;
+    const std::size_t end = std::min(n, begin + kChunk);
+    lens.assign(end - begin, 0);
+    for (std::size_t i = begin; i < end; ++i) {
+      const CellId ci = grid.cell_of[i];
+      const int cx = static_cast<int>(ci % grid.dims[0]);
+      const int cy = static_cast<int>((ci / grid.dims[0]) % grid.dims[1]);
+      const int cz = static_cast<int>(ci / (static_cast<std::size_t>(grid.dims[0]) * grid.dims[1]));
+      const std::array<int, 3> c{cx, cy, cz};
+      const Vec3 xi = in.position[i] - box.offset(grid.wrap[i]);
+      const ClumpId owner_i = in.owner[i];
+      const std::size_t row_begin = out.size();
+      for (int oz = -grid.reach[2]; oz <= grid.reach[2]; ++oz)
+        for (int oy = -grid.reach[1]; oy <= grid.reach[1]; ++oy)
+          for (int ox = -grid.reach[0]; ox <= grid.reach[0]; ++ox) {
+            const std::array<int, 3> o{ox, oy, oz};
+            std::array<int, 3> cell{};
+            Image shift = Image::Zero();
+            bool inside = true;
+            for (int a = 0; a < 3; ++a) {
+              const int raw = c[a] + o[a];
+              if (box.periodic[a]) {
+                const int d = grid.dims[a];
+                const int wrapped = ((raw % d) + d) % d;
+                shift[a] = (raw - wrapped) / d;
+                cell[a] = wrapped;
+              } else if (raw < 0 || raw >= grid.dims[a]) {
+                inside = false;
+              } else {
+                cell[a] = raw;
+              }
+            }
+            if (!inside) continue;
+            const std::size_t id = (static_cast<std::size_t>(cell[2]) * grid.dims[1] + cell[1]) * grid.dims[0] + cell[0];
+            const Vec3 image_shift = box.offset(shift);
+            for (std::uint32_t s = grid.cell_start[id]; s < grid.cell_start[id + 1]; ++s) {
+              const ElementId j = grid.sorted[s];
+              if (j <= i || in.owner[j] == owner_i) continue;
+              const Vec3 xj = in.position[j] - box.offset(grid.wrap[j]) + image_shift;
+              const double reach = in.radius[i] + in.radius[j] + skin;
+              if ((xj - xi).squaredNorm() >= reach * reach) continue;
+              // Offset applied to the stored (not wrapped) positions, and the
+              // same shift in unwrapped coordinates as the history key.
+              const Image stored_shift = shift - grid.wrap[j] + grid.wrap[i];
+              const Image key = stored_shift - in.clump_image[in.owner[j]] + in.clump_image[owner_i];
+              out.push_back({j, key, box.offset(stored_shift)});
+            }
+          }
+      std::sort(out.begin() + static_cast<std::ptrdiff_t>(row_begin), out.end(),
+                [](const Candidate& a, const Candidate& b) { return key_less(a.second, a.key, b.second, b.key); });
+      lens[i - begin] = static_cast<ContactId>(out.size() - row_begin);
+    }
+  });
+
+  // Row offsets, then copy each chunk to its place.
+  fresh.row_start.assign(n + 1, 0);
+  for (std::size_t chunk = 0; chunk < chunks; ++chunk)
+    for (std::size_t k = 0; k < row_len[chunk].size(); ++k)
+      fresh.row_start[chunk * kChunk + k + 1] = row_len[chunk][k];
+  std::partial_sum(fresh.row_start.begin(), fresh.row_start.end(), fresh.row_start.begin());
+  const std::size_t pairs = fresh.row_start[n];
+  if (pairs >= std::numeric_limits<ContactId>::max())
+    throw std::runtime_error("contact detection: too many candidate pairs (" + std::to_string(pairs) + ")");
+  fresh.first.resize(pairs);
+  fresh.second.resize(pairs);
+  fresh.image_offset.resize(pairs);
+  fresh.image_key.resize(pairs);
+  fresh.history.resize(pairs);
+  fresh.force_on_first.assign(pairs, Vec3::Zero());
+  fresh.torque_on_first.assign(pairs, Vec3::Zero());
+  fresh.torque_on_second.assign(pairs, Vec3::Zero());
+
+  const bool have_previous = previous.row_start.size() == n + 1;
+  exec.for_each(chunks, 1, [&](std::size_t chunk) {
+    const std::size_t begin = chunk * kChunk;
+    const std::size_t end = std::min(n, begin + kChunk);
+    std::size_t src = 0;
+    for (std::size_t i = begin; i < end; ++i) {
+      ContactId old = have_previous ? previous.row_start[i] : 0;
+      const ContactId old_end = have_previous ? previous.row_start[i + 1] : 0;
+      for (ContactId p = fresh.row_start[i]; p < fresh.row_start[i + 1]; ++p, ++src) {
+        const Candidate& c = found[chunk][src];
+        fresh.first[p] = static_cast<ElementId>(i);
+        fresh.second[p] = c.second;
+        fresh.image_offset[p] = c.offset;
+        fresh.image_key[p] = c.key;
+        // Merge: both rows are sorted by (second, key).
+        while (old < old_end && key_less(previous.second[old], previous.image_key[old], c.second, c.key)) ++old;
+        const bool same = old < old_end && !key_less(c.second, c.key, previous.second[old], previous.image_key[old]);
+        fresh.history[p] = same ? previous.history[old] : ContactHistory{};
+      }
+    }
+  });
+
+  // Transposed index by second element, pairs in ascending order: fixed order
+  // for the per-element reduction.
+  fresh.column_start.assign(n + 1, 0);
+  for (std::size_t p = 0; p < pairs; ++p) ++fresh.column_start[fresh.second[p] + 1];
+  std::partial_sum(fresh.column_start.begin(), fresh.column_start.end(), fresh.column_start.begin());
+  fresh.column_pairs.resize(pairs);
+  std::vector<ContactId> fill(fresh.column_start.begin(), fresh.column_start.end() - 1);
+  for (std::size_t p = 0; p < pairs; ++p) fresh.column_pairs[fill[fresh.second[p]]++] = static_cast<ContactId>(p);
+}
+
+}  // namespace regolith

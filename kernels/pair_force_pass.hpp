@@ -1,0 +1,51 @@
+// The pair pass: data-parallel over candidate pairs, each pair's force and
+// torques written to its own slot (no atomics, no locks), for any contact model.
+#pragma once
+
+#include "engine/contact_store.hpp"
+#include "engine/parallel.hpp"
+#include "kernels/body_view.hpp"
+
+namespace regolith {
+
+template <class Model>
+void pair_force_pass(const Executor& exec, const BodyView& body, const typename Model::Params& params, double dt,
+                     ContactStore& contacts) {
+  const Model model{};
+  exec.for_range(contacts.size(), 4096, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t p = begin; p < end; ++p) {
+      const ElementId i = contacts.first[p];
+      const ElementId j = contacts.second[p];
+      const Vec3 xi = body.element_position[i];
+      const Vec3 xj = body.element_position[j] + contacts.image_offset[p];
+      const Vec3 d = xj - xi;
+      const double ri = body.element_radius[i];
+      const double rj = body.element_radius[j];
+      const double touch = ri + rj;
+      const double dist2 = d.squaredNorm();
+      if (dist2 >= touch * touch) {
+        // Apart: the contact is over and its tangential spring released.
+        contacts.history[p] = ContactHistory{};
+        contacts.force_on_first[p].setZero();
+        contacts.torque_on_first[p].setZero();
+        contacts.torque_on_second[p].setZero();
+        continue;
+      }
+      const double dist = std::sqrt(dist2);
+      const ContactGeometry g{d / dist, touch - dist};
+      // Contact point halfway through the overlap.
+      const double arm_i = ri - 0.5 * g.overlap;
+      const double arm_j = rj - 0.5 * g.overlap;
+      const Vec3 vi = body.point_velocity(i, body.element_arm(i) + arm_i * g.normal);
+      const Vec3 vj = body.point_velocity(j, body.element_arm(j) - arm_j * g.normal);
+      const ContactForce f = model(g, PairKinematics{vj - vi}, params, dt, contacts.history[p]);
+      const Vec3 n_cross_f = g.normal.cross(f.force_on_i);
+      contacts.force_on_first[p] = f.force_on_i;
+      contacts.torque_on_first[p] = arm_i * n_cross_f + f.couple_on_i;
+      // j feels -F at arm -arm_j*n: (-arm_j n) x (-F) = arm_j n x F.
+      contacts.torque_on_second[p] = arm_j * n_cross_f - f.couple_on_i;
+    }
+  });
+}
+
+}  // namespace regolith

@@ -1,0 +1,34 @@
+// Which axes are periodic and over what interval. Non-periodic axes are open:
+// the contact grid then spans the elements' bounding box.
+#pragma once
+
+#include "engine/types.hpp"
+
+#include <array>
+#include <cmath>
+
+namespace regolith {
+
+struct PeriodicBox {
+  std::array<bool, 3> periodic{false, false, false};
+  Vec3 lo = Vec3::Zero();
+  Vec3 hi = Vec3::Zero();
+
+  double length(int axis) const { return hi[axis] - lo[axis]; }
+  bool any() const { return periodic[0] || periodic[1] || periodic[2]; }
+  /// Number of periods to subtract to bring x into [lo, hi) along each periodic axis.
+  Image wrap_count(const Vec3& x) const {
+    Image w = Image::Zero();
+    for (int a = 0; a < 3; ++a)
+      if (periodic[a]) w[a] = static_cast<std::int32_t>(std::floor((x[a] - lo[a]) / length(a)));
+    return w;
+  }
+  Vec3 offset(const Image& shift) const {
+    Vec3 o = Vec3::Zero();
+    for (int a = 0; a < 3; ++a)
+      if (periodic[a]) o[a] = shift[a] * length(a);
+    return o;
+  }
+};
+
+}  // namespace regolith
