@@ -62,8 +62,8 @@ ClumpTemplate ClumpTemplate::from_mass_properties(std::span<const Vec3> centres,
   return t;
 }
 
-ClumpTemplate ClumpTemplate::from_spheres(std::span<const Vec3> centres, std::span<const double> radii,
-                                          double density, int cells_per_radius) {
+ClumpTemplate ClumpTemplate::from_spheres(std::span<const Vec3> centres, std::span<const double> radii, double density,
+                                          int cells_per_radius) {
   check_spheres(centres, radii);
   if (!(density > 0.0)) throw std::invalid_argument("clump template: density must be > 0");
   double mass = 0.0;

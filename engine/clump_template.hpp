@@ -12,10 +12,10 @@
 namespace regolith {
 
 struct ClumpTemplate {
-  std::vector<Vec3> offsets;   // sphere centres in the principal body frame, m
-  std::vector<double> radii;   // m
-  double mass = 0.0;           // kg
-  Vec3 inertia = Vec3::Zero(); // principal moments, kg m^2 (ascending)
+  std::vector<Vec3> offsets;    // sphere centres in the principal body frame, m
+  std::vector<double> radii;    // m
+  double mass = 0.0;            // kg
+  Vec3 inertia = Vec3::Zero();  // principal moments, kg m^2 (ascending)
   /// Where the input frame's origin and axes sit relative to the principal frame:
   /// a point p given in the input frame is at input_to_body * (p - centre_of_mass_input).
   Vec3 centre_of_mass_input = Vec3::Zero();
@@ -28,8 +28,8 @@ struct ClumpTemplate {
   /// A template from given mass properties (for grains measured from voxels,
   /// where the spheres overlap and do not carry the mass themselves). Centres
   /// and the inertia tensor (about com) are in the input frame.
-  static ClumpTemplate from_mass_properties(std::span<const Vec3> centres, std::span<const double> radii,
-                                            double mass, const Vec3& com, const Mat3& inertia_about_com);
+  static ClumpTemplate from_mass_properties(std::span<const Vec3> centres, std::span<const double> radii, double mass,
+                                            const Vec3& com, const Mat3& inertia_about_com);
 
   /// A template whose mass is that of the union of the spheres at the given
   /// density: exact for non-overlapping spheres; overlapping spheres are

@@ -130,8 +130,7 @@ void Simulation::initialize() {
                      num(stability_.time_step) + " s set by the " + stability_.reason +
                      "; reduce time_step or soften/undamp the contact");
   if (params_.time_step > params_.warn_time_step_fraction * stability_.time_step)
-    warn_("time_step " + num(params_.time_step) + " s is " +
-          num(params_.time_step / stability_.time_step) +
+    warn_("time_step " + num(params_.time_step) + " s is " + num(params_.time_step / stability_.time_step) +
           " of the single-contact stability limit (" + stability_.reason +
           "); elements with several contacts may go unstable");
 
@@ -184,8 +183,7 @@ void Simulation::check_initial_overlaps() const {
     if (!walls_[w].active(time_)) continue;
     for (std::size_t e = 0; e < elements_.size(); ++e) {
       ContactGeometry g{};
-      if (walls_[w].touch(elements_.position[e], elements_.radius[e], g) &&
-          g.overlap > tol * elements_.radius[e])
+      if (walls_[w].touch(elements_.position[e], elements_.radius[e], g) && g.overlap > tol * elements_.radius[e])
         throw SetupError("initial placement: element " + std::to_string(e) + " (clump " +
                          std::to_string(elements_.owner[e]) + ") overlaps boundary '" + walls_[w].name + "' by " +
                          num(g.overlap) + " m");

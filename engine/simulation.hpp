@@ -31,10 +31,10 @@ struct SetupError : std::runtime_error {
 };
 
 struct ClumpInit {
-  Vec3 position = Vec3::Zero();           // centre of mass, m
-  Quat orientation = Quat::Identity();    // principal body frame to world
-  Vec3 velocity = Vec3::Zero();           // m/s
-  Vec3 angular_velocity = Vec3::Zero();   // world frame, rad/s
+  Vec3 position = Vec3::Zero();          // centre of mass, m
+  Quat orientation = Quat::Identity();   // principal body frame to world
+  Vec3 velocity = Vec3::Zero();          // m/s
+  Vec3 angular_velocity = Vec3::Zero();  // world frame, rad/s
   bool fixed = false;
 };
 

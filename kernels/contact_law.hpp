@@ -44,11 +44,11 @@ struct ContactForce {
 /// coefficients are absolute (kg/s), as in the paper.
 struct LinearSpringDashpot {
   struct Params {
-    double kn = 10.0;         // N/m
-    double kt = 2.5;          // N/m
-    double cn = 1.0e-5;       // kg/s
-    double ct = 0.5e-5;       // kg/s
-    double friction = 0.5095; // Coulomb coefficient, tan(27 deg)
+    double kn = 10.0;          // N/m
+    double kt = 2.5;           // N/m
+    double cn = 1.0e-5;        // kg/s
+    double ct = 0.5e-5;        // kg/s
+    double friction = 0.5095;  // Coulomb coefficient, tan(27 deg)
   };
   static constexpr const char* name = "linear";
 

@@ -142,7 +142,8 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
               }
             }
             if (!inside) continue;
-            const std::size_t id = (static_cast<std::size_t>(cell[2]) * grid.dims[1] + cell[1]) * grid.dims[0] + cell[0];
+            const std::size_t id =
+                (static_cast<std::size_t>(cell[2]) * grid.dims[1] + cell[1]) * grid.dims[0] + cell[0];
             const Vec3 image_shift = box.offset(shift);
             for (std::uint32_t s = grid.cell_start[id]; s < grid.cell_start[id + 1]; ++s) {
               const ElementId j = grid.sorted[s];
@@ -166,8 +167,7 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
   // Row offsets, then copy each chunk to its place.
   fresh.row_start.assign(n + 1, 0);
   for (std::size_t chunk = 0; chunk < chunks; ++chunk)
-    for (std::size_t k = 0; k < row_len[chunk].size(); ++k)
-      fresh.row_start[chunk * kChunk + k + 1] = row_len[chunk][k];
+    for (std::size_t k = 0; k < row_len[chunk].size(); ++k) fresh.row_start[chunk * kChunk + k + 1] = row_len[chunk][k];
   std::partial_sum(fresh.row_start.begin(), fresh.row_start.end(), fresh.row_start.begin());
   const std::size_t pairs = fresh.row_start[n];
   if (pairs >= std::numeric_limits<ContactId>::max())

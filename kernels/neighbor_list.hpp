@@ -27,11 +27,11 @@ struct CellGrid {
   Vec3 origin = Vec3::Zero();
   Vec3 cell_size = Vec3::Ones();
   std::array<int, 3> dims{1, 1, 1};
-  std::array<int, 3> reach{1, 1, 1};   // neighbour-cell offsets searched per axis
-  std::vector<CellId> cell_of;         // per element
-  std::vector<Image> wrap;             // per element: periods subtracted to bin it
+  std::array<int, 3> reach{1, 1, 1};      // neighbour-cell offsets searched per axis
+  std::vector<CellId> cell_of;            // per element
+  std::vector<Image> wrap;                // per element: periods subtracted to bin it
   std::vector<std::uint32_t> cell_start;  // per cell + 1
-  std::vector<ElementId> sorted;       // element ids, by cell then id
+  std::vector<ElementId> sorted;          // element ids, by cell then id
 };
 
 /// Bins elements into cells no smaller than min_cell_size.

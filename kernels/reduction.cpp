@@ -30,10 +30,9 @@ void reduce_to_elements(const Executor& exec, const ContactStore& contacts, cons
   });
 }
 
-void reduce_to_clumps(const Executor& exec, std::span<const Vec3> element_position,
-                      std::span<const Vec3> element_force, std::span<const Vec3> element_torque,
-                      std::span<const Vec3> clump_position, const ClumpRanges& ranges, std::span<Vec3> clump_force,
-                      std::span<Vec3> clump_torque) {
+void reduce_to_clumps(const Executor& exec, std::span<const Vec3> element_position, std::span<const Vec3> element_force,
+                      std::span<const Vec3> element_torque, std::span<const Vec3> clump_position,
+                      const ClumpRanges& ranges, std::span<Vec3> clump_force, std::span<Vec3> clump_torque) {
   exec.for_range(clump_force.size(), 1024, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c) {
       Vec3 f = Vec3::Zero();

@@ -13,7 +13,7 @@
 namespace regolith {
 
 struct WallForces {
-  std::span<const Vec3> force;    // wall-major: slot w * elements + e
+  std::span<const Vec3> force;  // wall-major: slot w * elements + e
   std::span<const Vec3> torque;
   std::span<const std::uint8_t> active;  // per wall
 };
@@ -26,9 +26,8 @@ struct ClumpRanges {
   std::span<const std::uint32_t> element_count;
 };
 
-void reduce_to_clumps(const Executor& exec, std::span<const Vec3> element_position,
-                      std::span<const Vec3> element_force, std::span<const Vec3> element_torque,
-                      std::span<const Vec3> clump_position, const ClumpRanges& ranges, std::span<Vec3> clump_force,
-                      std::span<Vec3> clump_torque);
+void reduce_to_clumps(const Executor& exec, std::span<const Vec3> element_position, std::span<const Vec3> element_force,
+                      std::span<const Vec3> element_torque, std::span<const Vec3> clump_position,
+                      const ClumpRanges& ranges, std::span<Vec3> clump_force, std::span<Vec3> clump_torque);
 
 }  // namespace regolith

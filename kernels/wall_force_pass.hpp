@@ -18,8 +18,8 @@ struct WallSlots {
 };
 
 template <class Model>
-void wall_force_pass(const Executor& exec, const BodyView& body, const Wall& wall,
-                     const typename Model::Params& params, double dt, WallSlots out) {
+void wall_force_pass(const Executor& exec, const BodyView& body, const Wall& wall, const typename Model::Params& params,
+                     double dt, WallSlots out) {
   const Model model{};
   exec.for_range(body.element_position.size(), 4096, [&](std::size_t begin, std::size_t end) {
     for (std::size_t e = begin; e < end; ++e) {
