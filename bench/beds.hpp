@@ -1,0 +1,30 @@
+// The benchmark specimens: settled beds of spheres (diameters uniform in
+// 0.06-0.10 mm) and of ten-sphere clumps, Table 3 contact law, on a floor,
+// periodic in x and y. A block is settled once under gravity and cached on disk
+// (bench-cache/ in the working directory); larger beds tile the block along the
+// periodic x axis, so they are settled beds too.
+#pragma once
+
+#include "engine/simulation.hpp"
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+
+namespace regolith::bench {
+
+enum class BedKind { spheres, clumps10 };
+
+struct BedSpec {
+  BedKind kind = BedKind::spheres;
+  std::size_t tiles = 1;  // copies of the settled block along x
+  int threads = 1;
+};
+
+/// Elements in one block of each kind.
+std::size_t block_elements(BedKind kind);
+
+/// A ready-to-step simulation of the settled bed (initialized).
+std::unique_ptr<Simulation> make_bed(const BedSpec& spec, const std::filesystem::path& cache = "bench-cache");
+
+}  // namespace regolith::bench
