@@ -8,9 +8,16 @@
 #include <map>
 #include <numbers>
 #include <set>
+#include <sstream>
 
 namespace regolith {
 namespace {
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
 
 struct Context {
   std::string file;
@@ -64,7 +71,7 @@ double number(const Context& ctx, const toml::node& node, const std::string& key
 
 double positive(const Context& ctx, const toml::node& node, const std::string& key) {
   const double v = number(ctx, node, key);
-  if (!(v > 0.0)) ctx.fail(key, "must be > 0 (got " + std::to_string(v) + ")");
+  if (!(v > 0.0)) ctx.fail(key, "must be > 0 (got " + num(v) + ")");
   return v;
 }
 
@@ -85,7 +92,6 @@ void apply_override(const Context& ctx, toml::table& root, const std::string& as
   if (eq == std::string::npos || eq == 0) ctx.fail(assignment, "an override must look like key=value");
   const std::string key = assignment.substr(0, eq);
   const std::string raw = assignment.substr(eq + 1);
-  toml::node_view<toml::node> value_holder;
   toml::table parsed;
   try {
     parsed = toml::parse("v = " + raw);
@@ -195,7 +201,7 @@ RunScenario load_run_scenario(const std::filesystem::path& file, const std::vect
   auto non_negative = [&](const char* key, double& out) {
     if (auto* n = root.at_path(key).node()) {
       out = number(ctx, *n, key);
-      if (out < 0.0) ctx.fail(key, "must be >= 0 (got " + std::to_string(out) + ")");
+      if (out < 0.0) ctx.fail(key, "must be >= 0 (got " + num(out) + ")");
     }
   };
   non_negative("contact.kt", c.kt);
