@@ -109,8 +109,17 @@ ClumpTemplate ClumpTemplate::from_spheres(std::span<const Vec3> centres, std::sp
 }
 
 ClumpTemplate ClumpTemplate::sphere(double radius, double density) {
-  const Vec3 centre = Vec3::Zero();
-  return from_spheres(std::span<const Vec3>(&centre, 1), std::span<const double>(&radius, 1), density);
+  if (!(radius > 0.0) || !std::isfinite(radius))
+    throw std::invalid_argument("clump template: sphere radius must be > 0 (got " + std::to_string(radius) + ")");
+  if (!(density > 0.0)) throw std::invalid_argument("clump template: density must be > 0");
+  // Analytic, so the three moments are bitwise equal and the integrator can
+  // take its isotropic path.
+  ClumpTemplate t;
+  t.offsets = {Vec3::Zero()};
+  t.radii = {radius};
+  t.mass = density * 4.0 / 3.0 * std::numbers::pi * radius * radius * radius;
+  t.inertia = Vec3::Constant(0.4 * t.mass * radius * radius);
+  return t;
 }
 
 }  // namespace regolith

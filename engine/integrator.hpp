@@ -19,6 +19,10 @@ void half_kick(const Executor& exec, ClumpStore& clumps, const Vec3& gravity, do
 /// x += v dt and the free rotation over dt, for every clump that is not fixed.
 void drift(const Executor& exec, ClumpStore& clumps, double dt);
 
+/// The body rotated by the Cayley map of body_omega * dt (the rotation the
+/// midpoint rule implies: angle 2 atan(|w| dt / 2) about w).
+Quat cayley_step(const Quat& orientation, const Vec3& body_omega, double dt);
+
 /// Torque-free rotation over dt: updates q and the body-frame angular momentum.
 void rotate_free(Quat& orientation, Vec3& body_angular_momentum, const Vec3& inertia, double dt);
 
