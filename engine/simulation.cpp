@@ -157,7 +157,7 @@ void Simulation::initialize() {
   initialized_ = true;
   rebuild_contacts();
   check_initial_overlaps();
-  compute_forces();
+  compute_forces(0.0);  // no time has passed: tangential springs start unstretched
 }
 
 BodyView Simulation::body_view() const {
@@ -217,9 +217,9 @@ double Simulation::max_displacement_squared() const {
       [](double a, double b) { return std::max(a, b); });
 }
 
-void Simulation::compute_forces() {
+void Simulation::compute_forces(double elapsed) {
   const BodyView body = body_view();
-  const double dt = params_.time_step;
+  const double dt = elapsed;
   model_->pair_pass(exec_, body, params_.contact, dt, contacts_);
   const std::size_t n = elements_.size();
   for (std::size_t w = 0; w < walls_.size(); ++w) {
@@ -250,7 +250,7 @@ void Simulation::step(std::size_t count) {
     place_elements(exec_, clumps_, elements_);
     time_ = static_cast<double>(steps_ + 1) * dt;
     if (max_displacement_squared() > half_skin_sq) rebuild_contacts();
-    compute_forces();
+    compute_forces(dt);
     half_kick(exec_, clumps_, params_.gravity, 0.5 * dt);
     ++steps_;
   }

@@ -83,7 +83,8 @@ class Simulation {
  private:
   void validate() const;
   void rebuild_contacts();
-  void compute_forces();
+  /// Forces at the current state; elapsed is the time since the previous evaluation (what contact springs integrate).
+  void compute_forces(double elapsed);
   double max_displacement_squared() const;
   void check_initial_overlaps() const;
   BodyView body_view() const;

@@ -79,7 +79,8 @@ struct LinearSpringDashpot {
     if (ft_len > ft_max) {
       // Sliding: cap at mu*Fn and shorten the spring to match the capped force.
       ft = ft_len > 0.0 ? Vec3(ft * (ft_max / ft_len)) : Vec3(Vec3::Zero());
-      s = (ft - p.ct * vt) / p.kt;
+      // With kt = 0 (a purely viscous law) there is no spring to shorten.
+      s = p.kt > 0.0 ? Vec3((ft - p.ct * vt) / p.kt) : Vec3(Vec3::Zero());
     }
     h.tangential_spring = s;
     return {-fn * n + ft, Vec3::Zero()};

@@ -30,8 +30,8 @@ int main() {
   }
   const double ke = sim.kinetic_energy();
   const double z = sim.clumps().position[0].z();
-  std::printf("after %.3f s: clump centre at z = %.4g m, kinetic energy %.3g J (peak speed %.3g m/s)\n", sim.time(),
-              z, ke, peak_speed);
+  std::printf("after %.3f s: clump centre at z = %.4g m, kinetic energy %.3g J (peak speed %.3g m/s)\n", sim.time(), z,
+              ke, peak_speed);
   const double mgh = sim.clumps().mass[0] * 9.81 * 5e-4;
   if (!(ke < 1e-6 * mgh) || !(z > 0.0 && z < 5e-4)) {
     std::printf("FAIL: the clump did not come to rest on the floor\n");

@@ -1,0 +1,11 @@
+# Tests of the scenario parser and of the regolith tool as a user runs it.
+add_executable(test_run_scenario test_run_scenario.cpp)
+target_link_libraries(test_run_scenario PRIVATE regolith::engine GTest::gtest_main regolith_warnings)
+gtest_discover_tests(test_run_scenario PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(test_cli test_cli.cpp)
+target_link_libraries(test_cli PRIVATE GTest::gtest_main regolith_warnings)
+target_compile_definitions(test_cli PRIVATE REGOLITH_EXE="$<TARGET_FILE:regolith>"
+                                            REGOLITH_EXAMPLES="${PROJECT_SOURCE_DIR}/docs/examples")
+add_dependencies(test_cli regolith)
+gtest_discover_tests(test_cli PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -1,0 +1,132 @@
+// Torque-free rotation of a rigid asymmetric clump (no gravity, no walls, no
+// contacts). Euler's equations conserve the world-frame angular momentum L and
+// the kinetic energy; spin about the axis of the largest or smallest principal
+// moment is stable, spin about the intermediate axis is not: a perturbation
+// grows as exp(lambda t), lambda = Omega sqrt((I2 - I1)(I3 - I2) / (I1 I3)).
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <numbers>
+
+namespace regolith::test {
+namespace {
+
+// Four non-overlapping spheres of different radii: exact mass properties, three distinct moments.
+ClumpTemplate asymmetric_clump() {
+  const std::array<Vec3, 4> centres{Vec3(0.0, 0.0, 0.0), Vec3(2.3e-4, 0.0, 0.0), Vec3(0.0, 2.0e-4, 0.0),
+                                    Vec3(0.5e-4, 0.5e-4, 1.8e-4)};
+  const std::array<double, 4> radii{1.0e-4, 0.8e-4, 0.6e-4, 0.5e-4};
+  return ClumpTemplate::from_spheres(centres, radii, kDensity);
+}
+
+const Quat kTilted = Quat(Eigen::AngleAxisd(0.7, Vec3(1.0, 2.0, -0.5).normalized()));
+constexpr double kOmega = 5000.0;  // rad/s
+constexpr double kDt = 1.0e-6;     // |omega| dt = 5e-3
+
+struct FreeBody {
+  QuietSimulation q;
+  explicit FreeBody(const Vec3& omega_body) : q(quiet_params(kDt, table3_contact())) {
+    ClumpInit init = at(Vec3::Zero(), Vec3::Zero(), kTilted * omega_body);
+    init.orientation = kTilted;
+    q.sim.add_clump(q.sim.add_template(asymmetric_clump()), init);
+    q.sim.initialize();
+  }
+  Simulation& sim() { return q.sim; }
+  Vec3 body_omega() { return sim().clumps().orientation[0].conjugate() * sim().clumps().angular_velocity[0]; }
+  Vec3 world_axis(int k) { return sim().clumps().orientation[0] * Vec3::Unit(k); }
+};
+
+Vec3 spin_about(int axis, double perturbation) {
+  Vec3 w = Vec3::Constant(perturbation * kOmega);
+  w[axis] = kOmega;
+  return w;
+}
+
+TEST(Rotation, ClumpHasThreeDistinctAscendingPrincipalMoments) {
+  const Vec3 i = asymmetric_clump().inertia;
+  EXPECT_GT(i[1], 1.05 * i[0]);
+  EXPECT_GT(i[2], 1.05 * i[1]);
+}
+
+TEST(Rotation, FreeAsymmetricClumpConservesAngularMomentumAndEnergy) {
+  // A generic spin, not near any principal axis, so all terms of Euler's equations act.
+  FreeBody b(Vec3(0.6, -0.5, 0.62) * kOmega);
+  Simulation& sim = b.sim();
+  const Vec3 l0 = sim.angular_momentum(0);
+  const double e0 = sim.rotational_kinetic_energy(0);
+  double worst_l = 0.0;
+  double worst_e = 0.0;
+  double body_change = 0.0;  // the body-frame spin must actually evolve
+  const Vec3 w0 = b.body_omega();
+  for (int block = 0; block < 100; ++block) {
+    sim.step(1000);
+    worst_l = std::max(worst_l, (sim.angular_momentum(0) - l0).norm() / l0.norm());
+    worst_e = std::max(worst_e, std::abs(sim.rotational_kinetic_energy(0) - e0) / e0);
+    body_change = std::max(body_change, (b.body_omega() - w0).norm() / w0.norm());
+  }
+  std::printf("1e5 steps: max |dL|/|L| = %.2e, max |dE|/E = %.2e\n", worst_l, worst_e);
+  EXPECT_LT(worst_l, 1e-6);
+  EXPECT_LT(worst_e, 1e-6);
+  EXPECT_GT(body_change, 0.1) << "the body-frame angular velocity should change under Euler's equations";
+  EXPECT_EQ(sim.clumps().velocity[0], Vec3::Zero());
+  EXPECT_EQ(sim.clumps().position[0], Vec3::Zero());
+}
+
+TEST(Rotation, SpinAboutIntermediateAxisFlips) {
+  FreeBody b(spin_about(1, 1e-3));
+  double min_component = kOmega;
+  for (int k = 0; k < 100000; ++k) {
+    b.sim().step();
+    min_component = std::min(min_component, b.body_omega()[1]);
+  }
+  std::printf("intermediate axis: min omega_2 / Omega = %.3f\n", min_component / kOmega);
+  EXPECT_LT(min_component, -0.5 * kOmega) << "the intermediate axis should flip over";
+}
+
+TEST(Rotation, IntermediateAxisPerturbationGrowsAtEulerRate) {
+  const Vec3 i = asymmetric_clump().inertia;
+  const double lambda = kOmega * std::sqrt((i[1] - i[0]) * (i[2] - i[1]) / (i[0] * i[2]));
+  const double eps = 1e-6;
+  FreeBody b(spin_about(1, eps));
+  double t10 = -1.0;
+  double t100 = -1.0;
+  for (int k = 0; k < 100000 && t100 < 0.0; ++k) {
+    b.sim().step();
+    const Vec3 w = b.body_omega();
+    const double amp = std::hypot(w[0], w[2]) / (std::sqrt(2.0) * eps * kOmega);
+    if (t10 < 0.0 && amp > 10.0) t10 = b.sim().time();
+    if (t100 < 0.0 && amp > 100.0) t100 = b.sim().time();
+  }
+  ASSERT_GT(t10, 0.0);
+  ASSERT_GT(t100, 0.0);
+  const double measured = std::log(10.0) / (t100 - t10);
+  std::printf("growth rate %.2f 1/s, linearised Euler %.2f 1/s\n", measured, lambda);
+  EXPECT_LT(relative_error(measured, lambda), 0.02);
+}
+
+void expect_stable_spin(int axis) {
+  FreeBody b(spin_about(axis, 1e-3));
+  double worst_angle = 0.0;
+  double min_component = kOmega;
+  for (int k = 0; k < 100000; ++k) {
+    b.sim().step();
+    if (k % 10 != 0) continue;
+    const Vec3 l = b.sim().angular_momentum(0).normalized();
+    worst_angle = std::max(worst_angle, std::acos(std::min(1.0, std::abs(l.dot(b.world_axis(axis))))));
+    min_component = std::min(min_component, b.body_omega()[axis]);
+  }
+  const double degrees = worst_angle * 180.0 / std::numbers::pi;
+  std::printf("axis %d: max angle(axis, L) = %.3f deg\n", axis, degrees);
+  EXPECT_LT(degrees, 2.0);
+  EXPECT_GT(min_component, 0.99 * kOmega);
+}
+
+TEST(Rotation, SpinAboutSmallestMomentAxisIsStable) { expect_stable_spin(0); }
+TEST(Rotation, SpinAboutLargestMomentAxisIsStable) { expect_stable_spin(2); }
+
+}  // namespace
+}  // namespace regolith::test
