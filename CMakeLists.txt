@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.25)
-project(regolith VERSION 0.1.0 LANGUAGES CXX
+project(regolith VERSION 0.1.0 LANGUAGES C CXX
         DESCRIPTION "Image-based DEM of granular soils with rigid clumps of spheres")
 
 set(CMAKE_CXX_STANDARD 20)
@@ -23,6 +23,7 @@ find_package(TBB REQUIRED)
 find_package(tomlplusplus REQUIRED)
 find_package(CLI11 REQUIRED)
 
+add_subdirectory(preprocessing)
 add_subdirectory(kernels)
 add_subdirectory(engine)
 add_subdirectory(apps)

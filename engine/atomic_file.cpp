@@ -8,7 +8,7 @@
 
 namespace regolith {
 
-void write_file_atomically(const std::filesystem::path& target, const std::function<void(std::ostream&)>& write) {
+std::filesystem::path temporary_sibling(const std::filesystem::path& target) {
   namespace fs = std::filesystem;
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;
@@ -16,7 +16,22 @@ void write_file_atomically(const std::filesystem::path& target, const std::funct
   std::string name = target.filename().string();
   name.insert(0, 1, '.');
   name.append(".tmp").append(std::to_string(::getpid()));
-  const fs::path tmp = dir / name;
+  return dir / name;
+}
+
+void commit_temporary(const std::filesystem::path& temporary, const std::filesystem::path& target) {
+  std::error_code ec;
+  std::filesystem::rename(temporary, target, ec);
+  if (ec) {
+    std::filesystem::remove(temporary);
+    throw std::runtime_error(target.string() + ": cannot move the finished file into place: " + ec.message());
+  }
+}
+
+void write_file_atomically(const std::filesystem::path& target, const std::function<void(std::ostream&)>& write) {
+  namespace fs = std::filesystem;
+  const fs::path tmp = temporary_sibling(target);
+  std::error_code ec;
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw std::runtime_error(target.string() + ": cannot create the output file");
@@ -34,11 +49,7 @@ void write_file_atomically(const std::filesystem::path& target, const std::funct
       throw std::runtime_error(target.string() + ": write failed (disk full?)");
     }
   }
-  fs::rename(tmp, target, ec);
-  if (ec) {
-    fs::remove(tmp);
-    throw std::runtime_error(target.string() + ": cannot move the finished file into place: " + ec.message());
-  }
+  commit_temporary(tmp, target);
 }
 
 }  // namespace regolith

@@ -13,6 +13,8 @@ packages=(
   libtomlplusplus-dev  # TOML scenario files
   libcli11-dev         # command-line parsing of the regolith tool
   nlohmann-json3-dev   # JSON reports
+  libtiff-dev          # multi-page TIFF volumes (micro-CT stacks, label volumes)
+  python3-matplotlib   # the PNG plots of --plots (scripts/plot_*.py)
 )
 
 missing=()

@@ -25,3 +25,4 @@ endforeach()
 
 # Tests of the scenario parser and the command-line tool.
 add_subdirectory(app)
+add_subdirectory(preprocessing)
