@@ -1,5 +1,7 @@
 // The regolith command-line tool: `regolith demo` and `regolith run`.
 #include "apps/commands.hpp"
+#include "apps/phantom_command.hpp"
+#include "apps/segment_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -35,10 +37,69 @@ int main(int argc, char** argv) {
   run_cmd->add_flag("--quiet", common.quiet, "no progress lines");
 
   std::setvbuf(stdout, nullptr, _IOLBF, 0);  // keep stdout and the stderr progress lines in order
+  regolith::SegmentCommandOptions seg;
+  std::string separation_nb = "6";
+  auto* seg_cmd = app.add_subcommand("segment", "micro-CT volume to individual grains with size and shape statistics");
+  seg_cmd->add_option("VOLUME", seg.volume, "volume: .tif/.tiff stack, .mhd/.mha, or file.h5:/dataset")->required();
+  seg_cmd->add_option("--voxel-size", seg.voxel_size, "voxel size in metres (overrides the file)")
+      ->check(CLI::PositiveNumber);
+  seg_cmd->add_option("--method", seg.options.method, "separation of touching grains: watershed or erosion")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"watershed", "erosion"}));
+  seg_cmd->add_option("--erosions", seg.options.separation.erosions, "erosion method: number of erosions K")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 254));
+  seg_cmd->add_option("--erosion-neighbourhood", separation_nb, "erosion method: 6 or 26")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"6", "26"}));
+  seg_cmd->add_option("--h", seg.options.separation.h, "watershed: marker dynamic in voxels (0: automatic)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  seg_cmd->add_option("--threshold", seg.options.threshold_rule, "threshold rule: valley (the paper) or otsu")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"valley", "otsu"}));
+  seg_cmd->add_option("--min-diameter", seg.options.min_diameter, "drop grains smaller than this (m)")
+      ->capture_default_str()
+      ->check(CLI::NonNegativeNumber);
+  seg_cmd->add_flag("--correct-cupping", seg.options.correct_cupping, "remove a radial gray-level drift");
+  seg_cmd->add_flag("--border-grains-in-stats", seg.options.border_grains_in_stats,
+                    "count grains cut by the field of view in the statistics");
+  seg_cmd->add_option("--out", seg.out, "GRAINS.h5 to write")->required();
+  seg_cmd->add_option("--labels", seg.labels, "also write the label volume (.mhd/.mha/.tif)");
+  seg_cmd->add_option("--json", seg.json, "write a JSON report");
+  seg_cmd->add_option("--plots", seg.plots, "write PNG plots into this directory");
+  seg_cmd->add_option("--threads", seg.options.threads, "worker threads (default: all cores)");
+  seg_cmd->add_flag("--quiet", seg.quiet, "print nothing on success");
+
+  regolith::PhantomCommandOptions ph;
+  ph.spec.voxel_size = 6.0e-6;  // grains of ~0.12 mm, as sieved in the paper, at 20 voxels across
+  std::size_t phantom_size = 160;
+  auto* ph_cmd = app.add_subcommand("phantom", "write a synthetic CT volume of grains in a vessel, with true labels");
+  ph_cmd->add_option("--out", ph.out, "gray volume to write (.mhd/.mha)")->required();
+  ph_cmd->add_option("--truth", ph.truth, "true label volume to write (.mhd/.mha/.tif)");
+  ph_cmd->add_option("--size", phantom_size, "voxels along each axis")->capture_default_str()->check(CLI::Range(16, 2048));
+  ph_cmd->add_option("--voxel-size", ph.spec.voxel_size, "m")->capture_default_str()->check(CLI::PositiveNumber);
+  ph_cmd->add_option("--diameter", ph.spec.mean_diameter_vox, "mean grain diameter, voxels")->capture_default_str();
+  ph_cmd->add_option("--grains", ph.spec.max_grains, "number of grains (0: fill the vessel)")->capture_default_str();
+  ph_cmd->add_option("--cupping", ph.spec.cupping, "radial gray drift (fraction)")->capture_default_str();
+  ph_cmd->add_option("--rings", ph.spec.ring_amplitude, "ring artefact amplitude (gray levels)")->capture_default_str();
+  ph_cmd->add_option("--noise", ph.spec.noise_sd, "noise sd (gray levels)")->capture_default_str();
+  ph_cmd->add_option("--seed", ph.spec.seed, "random seed")->capture_default_str();
+  ph_cmd->add_flag("--quiet", ph.quiet, "print nothing on success");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*demo_cmd) return regolith::demo_command(demo, common);
     if (*run_cmd) return regolith::run_command(scenario, overrides, common);
+    if (*ph_cmd) {
+      ph.spec.dims = {phantom_size, phantom_size, phantom_size};
+      return regolith::phantom_command(ph);
+    }
+    if (*seg_cmd) {
+      seg.options.separation.erosion_neighbourhood =
+          separation_nb == "26" ? regolith::prep::Neighbourhood::twenty_six : regolith::prep::Neighbourhood::six;
+      return regolith::segment_command(seg);
+    }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "regolith: error: %s\n", e.what());
     return 1;

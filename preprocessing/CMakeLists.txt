@@ -1,8 +1,5 @@
 # Micro-CT preprocessing: volume I/O, segmentation of grains, shape statistics,
 # clump fitting. Independent of the engine (it links none of it).
-find_package(TIFF REQUIRED)
-find_package(HDF5 REQUIRED COMPONENTS C)
-find_package(nlohmann_json REQUIRED)
 
 file(GLOB REGOLITH_PREP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_library(regolith_preprocessing ${REGOLITH_PREP_SOURCES})

@@ -14,17 +14,17 @@ namespace regolith::prep {
 struct Histogram {
   std::vector<std::uint64_t> counts;  // one bin per gray level
   std::uint64_t total = 0;
-  int min_level = 0, max_level = 0;   // lowest and highest occupied levels
+  int min_level = 0, max_level = 0;  // lowest and highest occupied levels
 };
 
 /// Histogram of the voxels where roi != 0 (all voxels when roi is null).
 Histogram gray_histogram(const GrayVolume& gray, const MaskVolume* roi = nullptr);
 
 struct ValleyThreshold {
-  int threshold = 0;      // level at the valley (solid: level > threshold)
-  int void_peak = 0;      // level of the lower (void) peak
-  int solid_peak = 0;     // level of the upper (solid) peak
-  double smoothing = 0;   // Gaussian sigma (levels) that left exactly two dominant peaks
+  int threshold = 0;     // level at the valley (solid: level > threshold)
+  int void_peak = 0;     // level of the lower (void) peak
+  int solid_peak = 0;    // level of the upper (solid) peak
+  double smoothing = 0;  // Gaussian sigma (levels) that left exactly two dominant peaks
 };
 
 /// The paper's rule. The histogram is smoothed with a Gaussian of growing width

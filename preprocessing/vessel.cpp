@@ -1,0 +1,151 @@
+#include "preprocessing/vessel.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+
+namespace regolith::prep {
+namespace {
+
+struct Profile {
+  std::vector<double> sum, sum_sq, n;
+  double mean(std::size_t b) const { return n[b] > 0 ? sum[b] / n[b] : 0.0; }
+  double sd(std::size_t b) const {
+    if (n[b] < 2) return 0.0;
+    const double m = mean(b);
+    return std::sqrt(std::max(0.0, sum_sq[b] / n[b] - m * m));
+  }
+};
+
+Profile radial_profile(const GrayVolume& g, double cx, double cy, std::size_t bins) {
+  Profile p{std::vector<double>(bins, 0.0), std::vector<double>(bins, 0.0), std::vector<double>(bins, 0.0)};
+  const Dims d = g.dims;
+  for (std::size_t z = 0; z < d.nz; ++z)
+    for (std::size_t y = 0; y < d.ny; ++y)
+      for (std::size_t x = 0; x < d.nx; ++x) {
+        const double r = std::hypot(static_cast<double>(x) - cx, static_cast<double>(y) - cy);
+        const auto b = static_cast<std::size_t>(r);
+        if (b >= bins) continue;
+        const double v = g.data[d.index(x, y, z)];
+        p.sum[b] += v, p.sum_sq[b] += v * v, p.n[b] += 1.0;
+      }
+  return p;
+}
+
+}  // namespace
+
+VesselFit find_vessel(const GrayVolume& g, const ValleyThreshold& levels) {
+  // The wall is a band of radii whose gray level is homogeneous (low spread
+  // over angle and z, like the void outside) but not the void's; the grain
+  // pack inside has a wide spread (void and solid mixed).
+  const Dims d = g.dims;
+  const double contrast = levels.solid_peak - levels.void_peak;
+  VesselFit fit;
+  if (!(contrast > 0)) return fit;
+  double cx = 0.5 * static_cast<double>(d.nx - 1), cy = 0.5 * static_cast<double>(d.ny - 1);
+  const auto bins = static_cast<std::size_t>(std::min(d.nx, d.ny) / 2);
+  for (int pass = 0; pass < 3; ++pass) {
+    const Profile p = radial_profile(g, cx, cy, bins);
+    auto is_wall = [&](std::size_t b) {
+      return p.n[b] > 0 && std::abs(p.mean(b) - levels.void_peak) > 0.25 * contrast && p.sd(b) < 0.2 * contrast;
+    };
+    std::size_t outer = bins;
+    for (std::size_t b = bins; b-- > 1;)
+      if (is_wall(b)) {
+        outer = b;
+        break;
+      }
+    if (outer == bins) return VesselFit{};
+    std::size_t inner = outer;
+    while (inner > 1 && is_wall(inner - 1)) --inner;
+    if (static_cast<double>(outer - inner + 1) > 0.25 * static_cast<double>(outer)) return VesselFit{};
+    // The wall's blurred inner face: step inwards while the level is still
+    // closer to the wall's than to a mixture's spread.
+    fit = {true, cx, cy, static_cast<double>(inner), static_cast<double>(outer + 1), p.mean(inner)};
+    // Re-centre on the wall voxels (a full ring averages to its axis).
+    double sx = 0, sy = 0, n = 0;
+    const double tolerance = 2.0 * std::max(1.0, p.sd(inner));
+    for (std::size_t z = 0; z < d.nz; ++z)
+      for (std::size_t y = 0; y < d.ny; ++y)
+        for (std::size_t x = 0; x < d.nx; ++x) {
+          const double r = std::hypot(static_cast<double>(x) - cx, static_cast<double>(y) - cy);
+          if (r < fit.inner_radius - 2.0 || r > fit.outer_radius + 2.0) continue;
+          if (std::abs(g.data[d.index(x, y, z)] - fit.wall_level) > tolerance) continue;
+          sx += static_cast<double>(x), sy += static_cast<double>(y), n += 1;
+        }
+    if (n == 0) break;
+    cx = sx / n;
+    cy = sy / n;
+  }
+  return fit;
+}
+
+MaskVolume region_inside(const Dims& dims, double voxel_size, const VesselFit& v, double margin) {
+  MaskVolume roi(dims, voxel_size, 1);
+  if (!v.found) return roi;
+  const double limit = v.inner_radius - margin;
+  for (std::size_t z = 0; z < dims.nz; ++z)
+    for (std::size_t y = 0; y < dims.ny; ++y)
+      for (std::size_t x = 0; x < dims.nx; ++x)
+        roi.data[dims.index(x, y, z)] =
+            std::hypot(static_cast<double>(x) - v.cx, static_cast<double>(y) - v.cy) < limit;
+  return roi;
+}
+
+double correct_cupping(GrayVolume& g, const MaskVolume& roi, const VesselFit& v, int threshold) {
+  const Dims d = g.dims;
+  const double cx = v.found ? v.cx : 0.5 * static_cast<double>(d.nx - 1);
+  const double cy = v.found ? v.cy : 0.5 * static_cast<double>(d.ny - 1);
+  const auto bins = static_cast<std::size_t>(std::hypot(d.nx, d.ny) / 2.0) + 2;
+  std::vector<double> solid_sum(bins, 0), solid_n(bins, 0), void_sum(bins, 0), void_n(bins, 0);
+  auto radius_of = [&](std::size_t x, std::size_t y) {
+    return std::hypot(static_cast<double>(x) - cx, static_cast<double>(y) - cy);
+  };
+  for (std::size_t z = 0; z < d.nz; ++z)
+    for (std::size_t y = 0; y < d.ny; ++y)
+      for (std::size_t x = 0; x < d.nx; ++x) {
+        const std::size_t at = d.index(x, y, z);
+        if (!roi.data[at]) continue;
+        const auto b = static_cast<std::size_t>(radius_of(x, y));
+        if (g.data[at] > threshold)
+          solid_sum[b] += g.data[at], solid_n[b] += 1;
+        else
+          void_sum[b] += g.data[at], void_n[b] += 1;
+      }
+  double s_all = 0, s_n = 0, v_all = 0, v_n = 0;
+  for (std::size_t b = 0; b < bins; ++b)
+    s_all += solid_sum[b], s_n += solid_n[b], v_all += void_sum[b], v_n += void_n[b];
+  if (s_n == 0 || v_n == 0) return 0.0;
+  const double solid_ref = s_all / s_n, void_ref = v_all / v_n;
+  // Per-radius levels, pooled over a window wide enough to hold a few hundred
+  // voxels of each phase (the innermost radii have few voxels).
+  std::vector<double> solid_level(bins, solid_ref), void_level(bins, void_ref);
+  for (std::size_t b = 0; b < bins; ++b) {
+    double ss = solid_sum[b], sn = solid_n[b], vs = void_sum[b], vn = void_n[b];
+    for (std::size_t w = 1; (sn < 500 || vn < 500) && w < bins; ++w) {
+      if (b >= w) ss += solid_sum[b - w], sn += solid_n[b - w], vs += void_sum[b - w], vn += void_n[b - w];
+      if (b + w < bins) ss += solid_sum[b + w], sn += solid_n[b + w], vs += void_sum[b + w], vn += void_n[b + w];
+    }
+    if (sn > 0) solid_level[b] = ss / sn;
+    if (vn > 0) void_level[b] = vs / vn;
+  }
+  double largest = 0.0;
+  const double top = g.bits <= 8 ? 255.0 : 65535.0;
+  for (std::size_t z = 0; z < d.nz; ++z)
+    for (std::size_t y = 0; y < d.ny; ++y)
+      for (std::size_t x = 0; x < d.nx; ++x) {
+        const std::size_t at = d.index(x, y, z);
+        if (!roi.data[at]) continue;
+        const auto b = static_cast<std::size_t>(radius_of(x, y));
+        const double span = solid_level[b] - void_level[b];
+        if (span <= 0) continue;
+        const double value = void_ref + (g.data[at] - void_level[b]) * (solid_ref - void_ref) / span;
+        const double clamped = std::clamp(std::round(value), 0.0, top);
+        largest = std::max(largest, std::abs(clamped - g.data[at]));
+        g.data[at] = static_cast<std::uint16_t>(clamped);
+      }
+  return largest;
+}
+
+}  // namespace regolith::prep

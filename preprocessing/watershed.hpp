@@ -1,0 +1,31 @@
+// Marker-controlled flooding, shared by both separation methods: labels grow
+// from markers into the mask in order of a relief (highest first, FIFO within a
+// level), so each voxel joins the marker it is "deepest" towards. With the
+// Euclidean distance map as relief this is the watershed of -EDT; with the
+// erosion depth it is the paper's restoration of eroded voxels. Markers for the
+// watershed are the regional maxima of the distance map after h-maxima
+// suppression (maxima less than h above their saddle merge into their neighbour).
+#pragma once
+
+#include "preprocessing/distance_transform.hpp"
+#include "preprocessing/volume.hpp"
+
+#include <cstdint>
+
+namespace regolith::prep {
+
+/// Labels 1..N on the regional maxima of the h-maxima transform of the
+/// Euclidean distance sqrt(squared_distance) (h in voxels); 0 elsewhere.
+std::uint32_t hmaxima_markers(const Volume<std::uint32_t>& squared_distance, double h, LabelVolume& markers);
+
+/// Grows the labels (markers in, result out) into the voxels where mask != 0,
+/// in decreasing order of relief, 6-connected. Mask voxels no marker reaches
+/// (a component without a marker) get new labels of their own, one per
+/// 6-connected component. Returns the number of labels.
+template <class Relief>
+std::uint32_t flood_from_markers(const Volume<Relief>& relief, const MaskVolume& mask, LabelVolume& labels);
+
+extern template std::uint32_t flood_from_markers(const Volume<std::uint32_t>&, const MaskVolume&, LabelVolume&);
+extern template std::uint32_t flood_from_markers(const Volume<std::uint8_t>&, const MaskVolume&, LabelVolume&);
+
+}  // namespace regolith::prep
