@@ -4,7 +4,6 @@
 #include <cmath>
 #include <vector>
 
-
 namespace regolith::prep {
 namespace {
 
@@ -43,7 +42,18 @@ VesselFit find_vessel(const GrayVolume& g, const ValleyThreshold& levels) {
   const double contrast = levels.solid_peak - levels.void_peak;
   VesselFit fit;
   if (!(contrast > 0)) return fit;
+  // First guess of the axis: the centroid of everything that is not void (the
+  // wall and the grains it holds), good to a voxel or two.
   double cx = 0.5 * static_cast<double>(d.nx - 1), cy = 0.5 * static_cast<double>(d.ny - 1);
+  {
+    double sx = 0, sy = 0, n = 0;
+    for (std::size_t z = 0; z < d.nz; ++z)
+      for (std::size_t y = 0; y < d.ny; ++y)
+        for (std::size_t x = 0; x < d.nx; ++x)
+          if (std::abs(g.data[d.index(x, y, z)] - levels.void_peak) > 0.5 * contrast)
+            sx += static_cast<double>(x), sy += static_cast<double>(y), n += 1;
+    if (n > 0) cx = sx / n, cy = sy / n;
+  }
   const auto bins = static_cast<std::size_t>(std::min(d.nx, d.ny) / 2);
   for (int pass = 0; pass < 3; ++pass) {
     const Profile p = radial_profile(g, cx, cy, bins);
