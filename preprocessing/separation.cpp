@@ -8,12 +8,39 @@
 #include <vector>
 
 namespace regolith::prep {
+namespace {
+
+// Marker dynamic from the size of the grains themselves, so the default needs
+// no grain size: the 95th percentile of the distance over the solid is about
+// 0.63 of a typical grain's inscribed radius (for a ball, the share of the
+// volume deeper than t is (1 - t/R)^3); maxima less than a fifth of that above
+// their saddle are corners and ridges of one grain, not two grains.
+double automatic_h(const Volume<std::uint32_t>& squared) {
+  std::vector<std::uint64_t> counts;
+  std::uint64_t total = 0;
+  for (std::uint32_t v : squared.data) {
+    if (!v) continue;
+    if (v >= counts.size()) counts.resize(static_cast<std::size_t>(v) + 1, 0);
+    ++counts[v];
+    ++total;
+  }
+  if (!total) return 1.0;
+  std::uint64_t seen = 0;
+  std::size_t p95 = 0;
+  for (; p95 < counts.size(); ++p95) {
+    seen += counts[p95];
+    if (seen >= total * 95 / 100) break;
+  }
+  return std::max(0.5, 0.2 * std::sqrt(static_cast<double>(p95)));
+}
+
+}  // namespace
 
 SeparationReport separate_watershed(const MaskVolume& mask, const SeparationSettings& s, const Executor& exec,
                                     LabelVolume& labels) {
   const Volume<std::uint32_t> squared = squared_distance_transform(mask, exec);
   SeparationReport r;
-  r.h_used = s.h > 0.0 ? s.h : 2.0;
+  r.h_used = s.h > 0.0 ? s.h : automatic_h(squared);
   r.markers = hmaxima_markers(squared, r.h_used, labels);
   r.labels = flood_from_markers(squared, mask, labels);
   return r;
