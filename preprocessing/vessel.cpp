@@ -7,6 +7,21 @@
 namespace regolith::prep {
 namespace {
 
+// Radius bin (integer part of the distance from the axis) of every (x, y)
+// column, computed once per axis rather than once per voxel.
+std::vector<double> column_radius(const Dims& d, double cx, double cy) {
+  std::vector<double> r(d.nx * d.ny);
+  for (std::size_t y = 0; y < d.ny; ++y)
+    for (std::size_t x = 0; x < d.nx; ++x)
+      r[y * d.nx + x] = std::hypot(static_cast<double>(x) - cx, static_cast<double>(y) - cy);
+  return r;
+}
+
+std::vector<std::size_t> radius_bins(const Dims& d, double cx, double cy) {
+  const std::vector<double> r = column_radius(d, cx, cy);
+  return std::vector<std::size_t>(r.begin(), r.end());
+}
+
 struct Profile {
   std::vector<double> sum, sum_sq, n;
   double mean(std::size_t b) const { return n[b] > 0 ? sum[b] / n[b] : 0.0; }
@@ -20,15 +35,14 @@ struct Profile {
 Profile radial_profile(const GrayVolume& g, double cx, double cy, std::size_t bins) {
   Profile p{std::vector<double>(bins, 0.0), std::vector<double>(bins, 0.0), std::vector<double>(bins, 0.0)};
   const Dims d = g.dims;
+  const std::vector<std::size_t> bin = radius_bins(d, cx, cy);
   for (std::size_t z = 0; z < d.nz; ++z)
-    for (std::size_t y = 0; y < d.ny; ++y)
-      for (std::size_t x = 0; x < d.nx; ++x) {
-        const double r = std::hypot(static_cast<double>(x) - cx, static_cast<double>(y) - cy);
-        const auto b = static_cast<std::size_t>(r);
-        if (b >= bins) continue;
-        const double v = g.data[d.index(x, y, z)];
-        p.sum[b] += v, p.sum_sq[b] += v * v, p.n[b] += 1.0;
-      }
+    for (std::size_t xy = 0; xy < d.nx * d.ny; ++xy) {
+      const std::size_t b = bin[xy];
+      if (b >= bins) continue;
+      const double v = g.data[z * d.nx * d.ny + xy];
+      p.sum[b] += v, p.sum_sq[b] += v * v, p.n[b] += 1.0;
+    }
   return p;
 }
 
@@ -76,14 +90,13 @@ VesselFit find_vessel(const GrayVolume& g, const ValleyThreshold& levels) {
     // Re-centre on the wall voxels (a full ring averages to its axis).
     double sx = 0, sy = 0, n = 0;
     const double tolerance = 2.0 * std::max(1.0, p.sd(inner));
+    const std::vector<double> radius = column_radius(d, cx, cy);
     for (std::size_t z = 0; z < d.nz; ++z)
-      for (std::size_t y = 0; y < d.ny; ++y)
-        for (std::size_t x = 0; x < d.nx; ++x) {
-          const double r = std::hypot(static_cast<double>(x) - cx, static_cast<double>(y) - cy);
-          if (r < fit.inner_radius - 2.0 || r > fit.outer_radius + 2.0) continue;
-          if (std::abs(g.data[d.index(x, y, z)] - fit.wall_level) > tolerance) continue;
-          sx += static_cast<double>(x), sy += static_cast<double>(y), n += 1;
-        }
+      for (std::size_t xy = 0; xy < d.nx * d.ny; ++xy) {
+        if (radius[xy] < fit.inner_radius - 2.0 || radius[xy] > fit.outer_radius + 2.0) continue;
+        if (std::abs(g.data[z * d.nx * d.ny + xy] - fit.wall_level) > tolerance) continue;
+        sx += static_cast<double>(xy % d.nx), sy += static_cast<double>(xy / d.nx), n += 1;
+      }
     if (n == 0) break;
     cx = sx / n;
     cy = sy / n;
@@ -95,11 +108,9 @@ MaskVolume region_inside(const Dims& dims, double voxel_size, const VesselFit& v
   MaskVolume roi(dims, voxel_size, 1);
   if (!v.found) return roi;
   const double limit = v.inner_radius - margin;
+  const std::vector<double> radius = column_radius(dims, v.cx, v.cy);
   for (std::size_t z = 0; z < dims.nz; ++z)
-    for (std::size_t y = 0; y < dims.ny; ++y)
-      for (std::size_t x = 0; x < dims.nx; ++x)
-        roi.data[dims.index(x, y, z)] =
-            std::hypot(static_cast<double>(x) - v.cx, static_cast<double>(y) - v.cy) < limit;
+    for (std::size_t xy = 0; xy < dims.nx * dims.ny; ++xy) roi.data[z * dims.nx * dims.ny + xy] = radius[xy] < limit;
   return roi;
 }
 
@@ -109,15 +120,14 @@ double correct_cupping(GrayVolume& g, const MaskVolume& roi, const VesselFit& v,
   const double cy = v.found ? v.cy : 0.5 * static_cast<double>(d.ny - 1);
   const auto bins = static_cast<std::size_t>(std::hypot(d.nx, d.ny) / 2.0) + 2;
   std::vector<double> solid_sum(bins, 0), solid_n(bins, 0), void_sum(bins, 0), void_n(bins, 0);
-  auto radius_of = [&](std::size_t x, std::size_t y) {
-    return std::hypot(static_cast<double>(x) - cx, static_cast<double>(y) - cy);
-  };
+  const std::vector<std::size_t> bin = radius_bins(d, cx, cy);
+  auto radius_bin = [&](std::size_t x, std::size_t y) { return bin[y * d.nx + x]; };
   for (std::size_t z = 0; z < d.nz; ++z)
     for (std::size_t y = 0; y < d.ny; ++y)
       for (std::size_t x = 0; x < d.nx; ++x) {
         const std::size_t at = d.index(x, y, z);
         if (!roi.data[at]) continue;
-        const auto b = static_cast<std::size_t>(radius_of(x, y));
+        const std::size_t b = radius_bin(x, y);
         if (g.data[at] > threshold)
           solid_sum[b] += g.data[at], solid_n[b] += 1;
         else
@@ -147,7 +157,7 @@ double correct_cupping(GrayVolume& g, const MaskVolume& roi, const VesselFit& v,
       for (std::size_t x = 0; x < d.nx; ++x) {
         const std::size_t at = d.index(x, y, z);
         if (!roi.data[at]) continue;
-        const auto b = static_cast<std::size_t>(radius_of(x, y));
+        const std::size_t b = radius_bin(x, y);
         const double span = solid_level[b] - void_level[b];
         if (span <= 0) continue;
         const double value = void_ref + (g.data[at] - void_level[b]) * (solid_ref - void_ref) / span;

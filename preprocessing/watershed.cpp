@@ -14,17 +14,28 @@ namespace {
 
 constexpr std::uint32_t kQueued = std::numeric_limits<std::uint32_t>::max();
 
-// Visits the 6 face neighbours of voxel `at` inside the volume.
+// The 6 face neighbours of voxel `at` inside the volume, found with two
+// divisions (the hot loops visit every voxel's neighbours once or twice).
+struct FaceNeighbours {
+  std::array<std::size_t, 6> at{};
+  int count = 0;
+  FaceNeighbours(const Dims& d, std::size_t i) {
+    const std::size_t row = i / d.nx, x = i - row * d.nx;
+    const std::size_t z = row / d.ny, y = row - z * d.ny;
+    const std::size_t sy = d.nx, sz = d.nx * d.ny;
+    if (x > 0) at[count++] = i - 1;
+    if (x + 1 < d.nx) at[count++] = i + 1;
+    if (y > 0) at[count++] = i - sy;
+    if (y + 1 < d.ny) at[count++] = i + sy;
+    if (z > 0) at[count++] = i - sz;
+    if (z + 1 < d.nz) at[count++] = i + sz;
+  }
+};
+
 template <class F>
-void for_face_neighbours(const Dims& d, std::size_t at, F&& f) {
-  const std::size_t x = at % d.nx, y = (at / d.nx) % d.ny, z = at / (d.nx * d.ny);
-  const std::size_t sy = d.nx, sz = d.nx * d.ny;
-  if (x > 0) f(at - 1);
-  if (x + 1 < d.nx) f(at + 1);
-  if (y > 0) f(at - sy);
-  if (y + 1 < d.ny) f(at + sy);
-  if (z > 0) f(at - sz);
-  if (z + 1 < d.nz) f(at + sz);
+void for_face_neighbours(const Dims& d, std::size_t i, F&& f) {
+  const FaceNeighbours nb(d, i);
+  for (int k = 0; k < nb.count; ++k) f(nb.at[k]);
 }
 
 // Grayscale reconstruction by dilation of `marker` under `mask_f` (Vincent's
@@ -35,30 +46,34 @@ void reconstruct_by_dilation(const std::vector<std::uint32_t>& squared, std::vec
   const std::size_t n = d.count();
   auto mask_f = [&](std::size_t i) { return std::sqrt(static_cast<float>(squared[i])); };
   auto scan = [&](bool forward, std::deque<std::size_t>* fifo) {
-    for (std::size_t k = 0; k < n; ++k) {
-      const std::size_t at = forward ? k : n - 1 - k;
-      if (squared[at] == 0) continue;
-      const std::size_t x = at % d.nx, y = (at / d.nx) % d.ny, z = at / (d.nx * d.ny);
-      float best = j[at];
-      // Neighbours already visited in this scan direction.
-      if (forward) {
-        if (x > 0) best = std::max(best, j[at - 1]);
-        if (y > 0) best = std::max(best, j[at - d.nx]);
-        if (z > 0) best = std::max(best, j[at - d.nx * d.ny]);
-      } else {
-        if (x + 1 < d.nx) best = std::max(best, j[at + 1]);
-        if (y + 1 < d.ny) best = std::max(best, j[at + d.nx]);
-        if (z + 1 < d.nz) best = std::max(best, j[at + d.nx * d.ny]);
-      }
-      j[at] = std::min(best, mask_f(at));
-      if (!fifo) continue;
-      bool push = false;
-      auto check = [&](std::size_t q) { push = push || (j[q] < j[at] && j[q] < mask_f(q)); };
-      if (x + 1 < d.nx) check(at + 1);
-      if (y + 1 < d.ny) check(at + d.nx);
-      if (z + 1 < d.nz) check(at + d.nx * d.ny);
-      if (push) fifo->push_back(at);
-    }
+    const std::size_t sy = d.nx, sz = d.nx * d.ny;
+    for (std::size_t kz = 0; kz < d.nz; ++kz)
+      for (std::size_t ky = 0; ky < d.ny; ++ky)
+        for (std::size_t kx = 0; kx < d.nx; ++kx) {
+          const std::size_t z = forward ? kz : d.nz - 1 - kz, y = forward ? ky : d.ny - 1 - ky,
+                            x = forward ? kx : d.nx - 1 - kx;
+          const std::size_t at = (z * d.ny + y) * d.nx + x;
+          if (squared[at] == 0) continue;
+          float best = j[at];
+          // Neighbours already visited in this scan direction.
+          if (forward) {
+            if (x > 0) best = std::max(best, j[at - 1]);
+            if (y > 0) best = std::max(best, j[at - sy]);
+            if (z > 0) best = std::max(best, j[at - sz]);
+          } else {
+            if (x + 1 < d.nx) best = std::max(best, j[at + 1]);
+            if (y + 1 < d.ny) best = std::max(best, j[at + sy]);
+            if (z + 1 < d.nz) best = std::max(best, j[at + sz]);
+          }
+          j[at] = std::min(best, mask_f(at));
+          if (!fifo) continue;
+          bool push = false;
+          auto check = [&](std::size_t q) { push = push || (j[q] < j[at] && j[q] < mask_f(q)); };
+          if (x + 1 < d.nx) check(at + 1);
+          if (y + 1 < d.ny) check(at + sy);
+          if (z + 1 < d.nz) check(at + sz);
+          if (push) fifo->push_back(at);
+        }
   };
   scan(true, nullptr);
   std::deque<std::size_t> fifo;
@@ -141,22 +156,23 @@ std::uint32_t flood_from_markers(const Volume<Relief>& relief, const MaskVolume&
     auto& b = bucket[level];
     for (std::size_t k = 0; k < b.size(); ++k) {  // b grows while we walk it: FIFO
       const std::size_t q = b[k];
+      const FaceNeighbours nb(d, q);
       std::uint32_t label = 0;
-      for_face_neighbours(d, q, [&](std::size_t r) {
-        const std::uint32_t l = labels.data[r];
-        if (!label && l != 0 && l != kQueued) label = l;
-      });
+      for (int m = 0; m < nb.count && !label; ++m) {
+        const std::uint32_t l = labels.data[nb.at[m]];
+        if (l != 0 && l != kQueued) label = l;
+      }
       labels.data[q] = label;
-      for_face_neighbours(d, q, [&](std::size_t r) { enqueue(r, static_cast<Relief>(level)); });
+      for (int m = 0; m < nb.count; ++m) enqueue(nb.at[m], static_cast<Relief>(level));
     }
     std::vector<std::uint32_t>().swap(b);
   }
   // Components no marker reached get labels of their own.
-  MaskVolume left(d, mask.voxel_size, 0);
   bool any = false;
-  for (std::size_t i = 0; i < n; ++i)
-    if (mask.data[i] && labels.data[i] == 0) left.data[i] = 1, any = true;
+  for (std::size_t i = 0; i < n && !any; ++i) any = mask.data[i] && labels.data[i] == 0;
   if (!any) return count;
+  MaskVolume left(d, mask.voxel_size, 0);
+  for (std::size_t i = 0; i < n; ++i) left.data[i] = mask.data[i] && labels.data[i] == 0;
   LabelVolume extra;
   label_components(left, Neighbourhood::six, extra);
   for (std::size_t i = 0; i < n; ++i)
