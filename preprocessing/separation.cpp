@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <unordered_map>
 #include <vector>
 
 namespace regolith::prep {
@@ -34,6 +35,76 @@ double automatic_h(const Volume<std::uint32_t>& squared) {
   return std::max(0.5, 0.2 * std::sqrt(static_cast<double>(p95)));
 }
 
+// Region merging on the watershed's adjacency graph: neighbouring regions
+// whose saddle (the deepest point of their shared boundary in the distance map)
+// lies within `ratio` of the lower region's peak are one grain whose distance
+// map has two maxima (an elongated or angular grain), not two grains meeting at
+// a neck. Relative, so it needs no grain size. Edges are taken from the highest
+// saddle down, as in a merge tree. Returns the number of labels left.
+std::uint32_t merge_shallow_regions(const Volume<std::uint32_t>& squared, double ratio, std::uint32_t count,
+                                    LabelVolume& labels) {
+  const Dims d = labels.dims;
+  std::vector<float> peak(count + 1, 0.0f);
+  std::unordered_map<std::uint64_t, float> saddle;
+  auto depth = [&](std::size_t i) { return std::sqrt(static_cast<float>(squared.data[i])); };
+  auto edge = [&](std::uint32_t a, std::uint32_t b, float s) {
+    const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
+    float& v = saddle[key];
+    v = std::max(v, s);
+  };
+  for (std::size_t z = 0; z < d.nz; ++z)
+    for (std::size_t y = 0; y < d.ny; ++y)
+      for (std::size_t x = 0; x < d.nx; ++x) {
+        const std::size_t at = d.index(x, y, z);
+        const std::uint32_t a = labels.data[at];
+        if (!a) continue;
+        const float da = depth(at);
+        peak[a] = std::max(peak[a], da);
+        auto look = [&](bool inside, std::size_t q) {
+          if (!inside) return;
+          const std::uint32_t b = labels.data[q];
+          if (b && b != a) edge(a, b, std::min(da, depth(q)));
+        };
+        look(x + 1 < d.nx, at + 1);
+        look(y + 1 < d.ny, at + d.nx);
+        look(z + 1 < d.nz, at + d.nx * d.ny);
+      }
+  struct Edge {
+    std::uint32_t a, b;
+    float s;
+  };
+  std::vector<Edge> edges;
+  edges.reserve(saddle.size());
+  for (const auto& [key, s] : saddle)
+    edges.push_back({static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key & 0xffffffffu), s});
+  // Highest saddle first; ties by label pair, so the result does not depend on
+  // the hash map's order.
+  std::sort(edges.begin(), edges.end(),
+            [](const Edge& l, const Edge& r) { return l.s != r.s ? l.s > r.s : (l.a != r.a ? l.a < r.a : l.b < r.b); });
+  std::vector<std::uint32_t> parent(count + 1);
+  for (std::uint32_t k = 0; k <= count; ++k) parent[k] = k;
+  auto find = [&](std::uint32_t k) {
+    while (parent[k] != k) k = parent[k] = parent[parent[k]];
+    return k;
+  };
+  for (const Edge& e : edges) {
+    const std::uint32_t ra = find(e.a), rb = find(e.b);
+    if (ra == rb) continue;
+    const float low = std::min(peak[ra], peak[rb]);
+    if (low - e.s >= static_cast<float>(ratio) * low) continue;
+    const std::uint32_t keep = std::min(ra, rb), gone = std::max(ra, rb);
+    parent[gone] = keep;
+    peak[keep] = std::max(peak[ra], peak[rb]);
+  }
+  std::vector<std::uint32_t> compact(count + 1, 0);
+  std::uint32_t next = 0;
+  for (std::uint32_t k = 1; k <= count; ++k)
+    if (find(k) == k) compact[k] = ++next;
+  for (std::uint32_t& l : labels.data)
+    if (l) l = compact[find(l)];
+  return next;
+}
+
 }  // namespace
 
 SeparationReport separate_watershed(const MaskVolume& mask, const SeparationSettings& s, const Executor& exec,
@@ -43,6 +114,7 @@ SeparationReport separate_watershed(const MaskVolume& mask, const SeparationSett
   r.h_used = s.h > 0.0 ? s.h : automatic_h(squared);
   r.markers = hmaxima_markers(squared, r.h_used, labels);
   r.labels = flood_from_markers(squared, mask, labels);
+  if (s.merge_ratio > 0.0) r.labels = merge_shallow_regions(squared, s.merge_ratio, r.labels, labels);
   return r;
 }
 

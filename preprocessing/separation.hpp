@@ -16,8 +16,9 @@
 namespace regolith::prep {
 
 struct SeparationSettings {
-  double h = 0.0;    // watershed: marker dynamic in voxels; 0 picks it from the distance map
-  int erosions = 4;  // erosion: K (the paper found 4 best)
+  double h = 0.0;            // watershed: marker dynamic in voxels; 0 picks it from the distance map
+  double merge_ratio = 0.2;  // watershed: merge neighbours whose saddle is within this share of the lower peak
+  int erosions = 4;          // erosion: K (the paper found 4 best)
   Neighbourhood erosion_neighbourhood = Neighbourhood::six;
 };
 
