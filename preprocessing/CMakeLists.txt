@@ -10,5 +10,5 @@ target_include_directories(regolith_preprocessing PUBLIC
 target_include_directories(regolith_preprocessing PRIVATE ${HDF5_INCLUDE_DIRS})
 target_link_libraries(regolith_preprocessing
   PUBLIC TBB::tbb Eigen3::Eigen regolith_atomic_file
-  PRIVATE TIFF::TIFF ${HDF5_C_LIBRARIES} nlohmann_json::nlohmann_json $<BUILD_INTERFACE:regolith_warnings>)
+  PRIVATE TIFF::TIFF ${HDF5_C_LIBRARIES} ZLIB::ZLIB nlohmann_json::nlohmann_json $<BUILD_INTERFACE:regolith_warnings>)
 set_target_properties(regolith_preprocessing PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME preprocessing)

@@ -14,6 +14,7 @@ packages=(
   libcli11-dev         # command-line parsing of the regolith tool
   nlohmann-json3-dev   # JSON reports
   libtiff-dev          # multi-page TIFF volumes (micro-CT stacks, label volumes)
+  zlib1g-dev           # compressed MetaImage volumes
   python3-matplotlib   # the PNG plots of --plots (scripts/plot_*.py)
 )
 

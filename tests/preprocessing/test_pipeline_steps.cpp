@@ -152,7 +152,7 @@ TEST(Separation, WatershedSplitsTwoTouchingBallsAndThresholdingDoesNot) {
   EXPECT_EQ(l.at(22, 16, 16), l.at(10, 16, 16));
   EXPECT_EQ(l.at(26, 16, 16), l.at(38, 16, 16));
   LabelVolume e;
-  EXPECT_EQ(separate_erosion(m, SeparationSettings{0, 5, Neighbourhood::six}, Executor(1), e).labels, 2u);
+  EXPECT_EQ(separate_erosion(m, SeparationSettings{.erosions = 5}, Executor(1), e).labels, 2u);
   for (std::size_t i = 0; i < m.size(); ++i) ASSERT_EQ(m.data[i] != 0, e.data[i] != 0);  // every voxel restored
 }
 
