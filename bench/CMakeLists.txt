@@ -2,3 +2,9 @@
 find_package(benchmark REQUIRED)
 add_executable(regolith_bench bench_engine.cpp beds.cpp)
 target_link_libraries(regolith_bench PRIVATE regolith_engine benchmark::benchmark regolith_warnings)
+
+# Segmentation against synthetic phantoms: `ctest -L validation` (results in docs/segmentation.md).
+add_executable(regolith_segmentation_validation segmentation_validation.cpp)
+target_link_libraries(regolith_segmentation_validation PRIVATE regolith_preprocessing regolith_warnings)
+add_test(NAME segmentation_validation COMMAND regolith_segmentation_validation)
+set_tests_properties(segmentation_validation PROPERTIES LABELS validation TIMEOUT 1200)
