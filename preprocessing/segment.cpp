@@ -44,7 +44,7 @@ SegmentResult segment(GrayVolume gray, const SegmentOptions& options) {
   // inside it, where only void and grains remain.
   const ThresholdReport rough = thresholds(gray_histogram(gray), options.threshold_rule);
   r.vessel = find_vessel(gray, rough.valley);
-  const MaskVolume roi = region_inside(gray.dims, gray.voxel_size, r.vessel, options.vessel_margin);
+  MaskVolume roi = region_inside(gray.dims, gray.voxel_size, r.vessel, options.vessel_margin);
   timer.lap("vessel");
   if (options.correct_cupping) {
     r.cupping_correction = correct_cupping(gray, roi, r.vessel, rough.used);
@@ -56,9 +56,9 @@ SegmentResult segment(GrayVolume gray, const SegmentOptions& options) {
 
   MaskVolume mask(gray.dims, gray.voxel_size, 0);
   for (std::size_t i = 0; i < gray.size(); ++i) mask.data[i] = roi.data[i] && gray.data[i] > r.threshold.used;
-  {
-    std::vector<std::uint16_t>().swap(gray.data);  // the gray levels are no longer needed
-  }
+  // Neither the gray levels nor the region of interest are needed any more.
+  std::vector<std::uint16_t>().swap(gray.data);
+  std::vector<std::uint8_t>().swap(roi.data);
   LabelVolume labels;
   r.separation = method->run(mask, options.separation, exec, labels);
   timer.lap("separation");

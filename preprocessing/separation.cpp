@@ -16,10 +16,11 @@ namespace {
 // 0.63 of a typical grain's inscribed radius (for a ball, the share of the
 // volume deeper than t is (1 - t/R)^3); maxima less than a fifth of that above
 // their saddle are corners and ridges of one grain, not two grains.
-double automatic_h(const Volume<std::uint32_t>& squared) {
+template <class S>
+double automatic_h(const Volume<S>& squared) {
   std::vector<std::uint64_t> counts;
   std::uint64_t total = 0;
-  for (std::uint32_t v : squared.data) {
+  for (S v : squared.data) {
     if (!v) continue;
     if (v >= counts.size()) counts.resize(static_cast<std::size_t>(v) + 1, 0);
     ++counts[v];
@@ -41,8 +42,8 @@ double automatic_h(const Volume<std::uint32_t>& squared) {
 // map has two maxima (an elongated or angular grain), not two grains meeting at
 // a neck. Relative, so it needs no grain size. Edges are taken from the highest
 // saddle down, as in a merge tree. Returns the number of labels left.
-std::uint32_t merge_shallow_regions(const Volume<std::uint32_t>& squared, double ratio, std::uint32_t count,
-                                    LabelVolume& labels) {
+template <class S>
+std::uint32_t merge_shallow_regions(const Volume<S>& squared, double ratio, std::uint32_t count, LabelVolume& labels) {
   const Dims d = labels.dims;
   std::vector<float> peak(count + 1, 0.0f);
   std::unordered_map<std::uint64_t, float> saddle;
@@ -105,17 +106,30 @@ std::uint32_t merge_shallow_regions(const Volume<std::uint32_t>& squared, double
   return next;
 }
 
-}  // namespace
-
-SeparationReport separate_watershed(const MaskVolume& mask, const SeparationSettings& s, const Executor& exec,
-                                    LabelVolume& labels) {
-  const Volume<std::uint32_t> squared = squared_distance_transform(mask, exec);
+template <class S>
+SeparationReport watershed_on(const Volume<S>& squared, const MaskVolume& mask, const SeparationSettings& s,
+                              LabelVolume& labels) {
   SeparationReport r;
   r.h_used = s.h > 0.0 ? s.h : automatic_h(squared);
   r.markers = hmaxima_markers(squared, r.h_used, labels);
   r.labels = flood_from_markers(squared, mask, labels);
   if (s.merge_ratio > 0.0) r.labels = merge_shallow_regions(squared, s.merge_ratio, r.labels, labels);
   return r;
+}
+
+}  // namespace
+
+SeparationReport separate_watershed(const MaskVolume& mask, const SeparationSettings& s, const Executor& exec,
+                                    LabelVolume& labels) {
+  Volume<std::uint32_t> squared = squared_distance_transform(mask, exec);
+  // Grains less than 256 voxels deep (nearly always) fit 16-bit squared
+  // distances: half the memory of the largest volume held.
+  const std::uint32_t deepest = *std::max_element(squared.data.begin(), squared.data.end());
+  if (deepest > 65535) return watershed_on(squared, mask, s, labels);
+  Volume<std::uint16_t> narrow(squared.dims, squared.voxel_size, 0);
+  for (std::size_t i = 0; i < squared.size(); ++i) narrow.data[i] = static_cast<std::uint16_t>(squared.data[i]);
+  Volume<std::uint32_t>().data.swap(squared.data);
+  return watershed_on(narrow, mask, s, labels);
 }
 
 SeparationReport separate_erosion(const MaskVolume& mask, const SeparationSettings& s, const Executor&,

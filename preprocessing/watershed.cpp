@@ -40,11 +40,22 @@ void for_face_neighbours(const Dims& d, std::size_t i, F&& f) {
 
 // Grayscale reconstruction by dilation of `marker` under `mask_f` (Vincent's
 // hybrid raster / FIFO algorithm), 6-connected, in place on marker.
-// The ceiling is sqrt of the squared distance map, taken on the fly so that no
-// second float volume is held.
-void reconstruct_by_dilation(const std::vector<std::uint32_t>& squared, std::vector<float>& j, const Dims& d) {
+// Distances in 1/16 voxel as 16-bit integers: exact comparisons for the
+// plateaus of the reconstruction at 2 bytes per voxel (distances up to 4095
+// voxels; deeper ones saturate).
+constexpr double kDepthScale = 16.0;
+template <class S>
+std::uint16_t fixed_depth(S squared) {
+  return static_cast<std::uint16_t>(
+      std::min(65535.0, std::round(kDepthScale * std::sqrt(static_cast<double>(squared)))));
+}
+
+// The ceiling is the fixed-point distance, taken on the fly from the squared
+// distance map so that no second volume is held.
+template <class S>
+void reconstruct_by_dilation(const std::vector<S>& squared, std::vector<std::uint16_t>& j, const Dims& d) {
   const std::size_t n = d.count();
-  auto mask_f = [&](std::size_t i) { return std::sqrt(static_cast<float>(squared[i])); };
+  auto mask_f = [&](std::size_t i) { return fixed_depth(squared[i]); };
   auto scan = [&](bool forward, std::deque<std::size_t>* fifo) {
     const std::size_t sy = d.nx, sz = d.nx * d.ny;
     for (std::size_t kz = 0; kz < d.nz; ++kz)
@@ -54,7 +65,7 @@ void reconstruct_by_dilation(const std::vector<std::uint32_t>& squared, std::vec
                             x = forward ? kx : d.nx - 1 - kx;
           const std::size_t at = (z * d.ny + y) * d.nx + x;
           if (squared[at] == 0) continue;
-          float best = j[at];
+          std::uint16_t best = j[at];
           // Neighbours already visited in this scan direction.
           if (forward) {
             if (x > 0) best = std::max(best, j[at - 1]);
@@ -92,12 +103,14 @@ void reconstruct_by_dilation(const std::vector<std::uint32_t>& squared, std::vec
 
 }  // namespace
 
-std::uint32_t hmaxima_markers(const Volume<std::uint32_t>& squared_distance, double h, LabelVolume& markers) {
+template <class S>
+std::uint32_t hmaxima_markers(const Volume<S>& squared_distance, double h, LabelVolume& markers) {
   const Dims d = squared_distance.dims;
   const std::size_t n = d.count();
-  std::vector<float> j(n);
+  std::vector<std::uint16_t> j(n);
+  const int drop = static_cast<int>(std::round(kDepthScale * h));
   for (std::size_t i = 0; i < n; ++i)
-    j[i] = std::max(0.0f, std::sqrt(static_cast<float>(squared_distance.data[i])) - static_cast<float>(h));
+    j[i] = static_cast<std::uint16_t>(std::max(0, fixed_depth(squared_distance.data[i]) - drop));
   reconstruct_by_dilation(squared_distance.data, j, d);
 
   // Regional maxima of j: plateaus (6-connected, equal value, > 0) with no
@@ -106,8 +119,8 @@ std::uint32_t hmaxima_markers(const Volume<std::uint32_t>& squared_distance, dou
   std::vector<std::size_t> plateau, stack;
   std::uint32_t next = 0;
   for (std::size_t start = 0; start < n; ++start) {
-    if (j[start] <= 0.0f || markers.data[start] != 0) continue;
-    const float level = j[start];
+    if (j[start] == 0 || markers.data[start] != 0) continue;
+    const std::uint16_t level = j[start];
     plateau.clear();
     stack.assign(1, start);
     markers.data[start] = kQueued;
@@ -185,6 +198,9 @@ std::uint32_t flood_from_markers(const Volume<Relief>& relief, const MaskVolume&
 }
 
 template std::uint32_t flood_from_markers(const Volume<std::uint32_t>&, const MaskVolume&, LabelVolume&);
+template std::uint32_t flood_from_markers(const Volume<std::uint16_t>&, const MaskVolume&, LabelVolume&);
 template std::uint32_t flood_from_markers(const Volume<std::uint8_t>&, const MaskVolume&, LabelVolume&);
+template std::uint32_t hmaxima_markers(const Volume<std::uint32_t>&, double, LabelVolume&);
+template std::uint32_t hmaxima_markers(const Volume<std::uint16_t>&, double, LabelVolume&);
 
 }  // namespace regolith::prep

@@ -16,7 +16,11 @@ namespace regolith::prep {
 
 /// Labels 1..N on the regional maxima of the h-maxima transform of the
 /// Euclidean distance sqrt(squared_distance) (h in voxels); 0 elsewhere.
-std::uint32_t hmaxima_markers(const Volume<std::uint32_t>& squared_distance, double h, LabelVolume& markers);
+/// The squared distances may be 16- or 32-bit; distances are resolved to 1/16 voxel.
+template <class Squared>
+std::uint32_t hmaxima_markers(const Volume<Squared>& squared_distance, double h, LabelVolume& markers);
+extern template std::uint32_t hmaxima_markers(const Volume<std::uint32_t>&, double, LabelVolume&);
+extern template std::uint32_t hmaxima_markers(const Volume<std::uint16_t>&, double, LabelVolume&);
 
 /// Grows the labels (markers in, result out) into the voxels where mask != 0,
 /// in decreasing order of relief, 6-connected. Mask voxels no marker reaches
@@ -26,6 +30,7 @@ template <class Relief>
 std::uint32_t flood_from_markers(const Volume<Relief>& relief, const MaskVolume& mask, LabelVolume& labels);
 
 extern template std::uint32_t flood_from_markers(const Volume<std::uint32_t>&, const MaskVolume&, LabelVolume&);
+extern template std::uint32_t flood_from_markers(const Volume<std::uint16_t>&, const MaskVolume&, LabelVolume&);
 extern template std::uint32_t flood_from_markers(const Volume<std::uint8_t>&, const MaskVolume&, LabelVolume&);
 
 }  // namespace regolith::prep
