@@ -83,3 +83,53 @@ TEST(Cli, DemoRunsAndReportsTheHeap) {
   EXPECT_NE(r.output.find("mean slope"), std::string::npos) << r.output;
   EXPECT_EQ(lines(dir / "final_state.csv"), 1u + 40u + 10u * 2u + 5u);  // 40 spheres, 5 two- and 5 three-sphere clumps
 }
+
+TEST(Cli, PhantomThenSegmentWritesGrainsLabelsReportAndPlots) {
+  const fs::path dir = scratch("segment");
+  const std::string ct = (dir / "ct.mhd").string();
+  auto r = run("phantom --quiet --size 64 --diameter 12 --voxel-size 1e-5 --out " + ct + " --truth " +
+               (dir / "truth.mhd").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  r = run("segment " + ct + " --out " + (dir / "grains.h5").string() + " --labels " + (dir / "labels.tif").string() +
+          " --json " + (dir / "report.json").string() + " --plots " + (dir / "plots").string());
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("vessel found"), std::string::npos) << r.output;
+  for (const char* f :
+       {"grains.h5", "labels.tif", "report.json", "plots/histogram.png", "plots/grain_size.png", "plots/zingg.png"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  std::ifstream in(dir / "report.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  for (const char* key : {"\"valley\"", "\"otsu\"", "\"grains_found\"", "\"phantoms_removed\"", "\"d50_m\"",
+                          "\"b_over_a\"", "\"c_over_b\"", "\"zingg\"", "\"wall_s\""})
+    EXPECT_NE(text.str().find(key), std::string::npos) << key;
+}
+
+TEST(Cli, SegmentRefusesBadVolumesAndWritesNothing) {
+  const fs::path dir = scratch("segment-bad");
+  const fs::path out = dir / "grains.h5";
+  std::ofstream(dir / "garbage.tif") << "this is not a TIFF file at all";
+  {
+    std::ofstream h(dir / "short.mhd");
+    h << "ObjectType = Image\nNDims = 3\nDimSize = 10 10 10\nElementType = MET_UCHAR\nElementSpacing = 0.001 0.001 "
+         "0.001\nElementDataFile = short.raw\n";
+    std::ofstream(dir / "short.raw") << std::string(500, 'x');  // 1000 bytes expected
+  }
+  for (const std::string volume : {"garbage.tif", "short.mhd", "missing.mhd", "nothing.xyz"}) {
+    const auto r = run("segment " + (dir / volume).string() + " --out " + out.string());
+    EXPECT_EQ(r.status, 1) << volume << ": " << r.output;
+    EXPECT_NE(r.output.find(volume), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out)) << volume;
+  }
+  // A constant volume: no two phases, no threshold.
+  {
+    std::ofstream h(dir / "flat.mhd");
+    h << "ObjectType = Image\nNDims = 3\nDimSize = 8 8 8\nElementType = MET_UCHAR\nElementSpacing = 0.001 0.001 "
+         "0.001\nElementDataFile = flat.raw\n";
+    std::ofstream(dir / "flat.raw") << std::string(512, 'x');
+  }
+  const auto flat = run("segment " + (dir / "flat.mhd").string() + " --out " + out.string());
+  EXPECT_EQ(flat.status, 1) << flat.output;
+  EXPECT_NE(flat.output.find("single gray level"), std::string::npos) << flat.output;
+  EXPECT_FALSE(fs::exists(out));
+}
