@@ -3,13 +3,13 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-install(TARGETS regolith_engine regolith_kernels regolith_atomic_file
+install(TARGETS regolith_engine regolith_kernels regolith_atomic_file regolith_preprocessing
         EXPORT regolithTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(TARGETS regolith RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
-install(DIRECTORY engine kernels DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/regolith
+install(DIRECTORY engine kernels preprocessing DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/regolith
         FILES_MATCHING PATTERN "*.hpp")
 install(EXPORT regolithTargets NAMESPACE regolith::
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/regolith)

@@ -54,7 +54,6 @@ std::uint16_t fixed_depth(S squared) {
 // distance map so that no second volume is held.
 template <class S>
 void reconstruct_by_dilation(const std::vector<S>& squared, std::vector<std::uint16_t>& j, const Dims& d) {
-  const std::size_t n = d.count();
   auto mask_f = [&](std::size_t i) { return fixed_depth(squared[i]); };
   auto scan = [&](bool forward, std::deque<std::size_t>* fifo) {
     const std::size_t sy = d.nx, sz = d.nx * d.ny;

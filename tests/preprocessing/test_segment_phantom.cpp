@@ -109,7 +109,9 @@ TEST(SegmentPhantom, ErosionMethodSeparatesButLessWellThanWatershed) {
     std::printf("  erosion K = %d\n", k);
     const Outcome e = run(p, o);
     EXPECT_LE(e.score.recall * e.score.precision, watershed.score.recall * watershed.score.precision);
-    if (k == 4) EXPECT_GT(e.score.recall, 0.3);  // it does separate grains (plain labeling merges most)
+    if (k == 4) {
+      EXPECT_GT(e.score.recall, 0.3);  // it does separate grains (plain labeling merges most)
+    }
   }
 }
 
