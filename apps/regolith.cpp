@@ -55,6 +55,11 @@ int main(int argc, char** argv) {
   seg_cmd->add_option("--h", seg.options.separation.h, "watershed: marker dynamic in voxels (0: automatic)")
       ->capture_default_str()
       ->check(CLI::NonNegativeNumber);
+  seg_cmd
+      ->add_option("--merge-ratio", seg.options.separation.merge_ratio,
+                   "watershed: merge neighbours whose saddle is within this share of the lower peak (0: never)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   seg_cmd->add_option("--threshold", seg.options.threshold_rule, "threshold rule: valley (the paper) or otsu")
       ->capture_default_str()
       ->check(CLI::IsMember({"valley", "otsu"}));
@@ -77,7 +82,9 @@ int main(int argc, char** argv) {
   auto* ph_cmd = app.add_subcommand("phantom", "write a synthetic CT volume of grains in a vessel, with true labels");
   ph_cmd->add_option("--out", ph.out, "gray volume to write (.mhd/.mha)")->required();
   ph_cmd->add_option("--truth", ph.truth, "true label volume to write (.mhd/.mha/.tif)");
-  ph_cmd->add_option("--size", phantom_size, "voxels along each axis")->capture_default_str()->check(CLI::Range(16, 2048));
+  ph_cmd->add_option("--size", phantom_size, "voxels along each axis")
+      ->capture_default_str()
+      ->check(CLI::Range(16, 2048));
   ph_cmd->add_option("--voxel-size", ph.spec.voxel_size, "m")->capture_default_str()->check(CLI::PositiveNumber);
   ph_cmd->add_option("--diameter", ph.spec.mean_diameter_vox, "mean grain diameter, voxels")->capture_default_str();
   ph_cmd->add_option("--grains", ph.spec.max_grains, "number of grains (0: fill the vessel)")->capture_default_str();

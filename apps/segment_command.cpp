@@ -34,7 +34,10 @@ nlohmann::json report_json(const prep::SegmentResult& r, const SegmentCommandOpt
                  {"outer_radius_m", r.vessel.outer_radius * r.labels.voxel_size}};
   j["cupping_correction_gray_levels"] = r.cupping_correction;
   nlohmann::json method = {{"name", o.options.method}};
-  if (o.options.method == "watershed") method["h_voxels"] = r.separation.h_used;
+  if (o.options.method == "watershed") {
+    method["h_voxels"] = r.separation.h_used;
+    method["merge_ratio"] = o.options.separation.merge_ratio;
+  }
   if (o.options.method == "erosion") {
     method["erosions"] = o.options.separation.erosions;
     method["neighbourhood"] = static_cast<int>(o.options.separation.erosion_neighbourhood);
@@ -79,8 +82,7 @@ int segment_command(const SegmentCommandOptions& o) {
   prep::write_grain_file(o.out, r, {o.volume, o.options.method});
   if (!o.labels.empty()) prep::write_labels(o.labels, r.labels);
   const nlohmann::json report = report_json(r, o, o.volume, wall);
-  if (!o.json.empty())
-    write_file_atomically(o.json, [&](std::ostream& out) { out << report.dump(2) << "\n"; });
+  if (!o.json.empty()) write_file_atomically(o.json, [&](std::ostream& out) { out << report.dump(2) << "\n"; });
   if (!o.plots.empty()) write_segmentation_plots(o.plots, r);
 
   if (!o.quiet) {

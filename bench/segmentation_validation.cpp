@@ -1,15 +1,12 @@
 // Validation of the segmentation against synthetic CT phantoms with exact
 // labels (ctest label `validation`; results in docs/segmentation.md): watershed
 // with default settings on phantoms without and with cupping and ring
-// artefacts, the paper's erosion method at K = 2, 4, 7 beside it, plain
-// threshold + connected components as the floor, and the time and peak memory
-// of a large volume. Prints a Markdown table; exits nonzero if a target fails.
-#include "preprocessing/connected_components.hpp"
+// artefacts, larger grains, the paper's erosion method at K = 2, 4, 7 beside
+// it, and the time of a large volume (memory: measure `regolith segment` with
+// /usr/bin/time -v). Prints a Markdown table; exits nonzero if a target fails.
 #include "preprocessing/phantom.hpp"
 #include "preprocessing/segment.hpp"
 #include "preprocessing/segmentation_score.hpp"
-
-#include <sys/resource.h>
 
 #include <chrono>
 #include <cmath>
@@ -63,8 +60,9 @@ bool print(const char* phantom, const char* method, const Row& r, bool check) {
 int main(int argc, char** argv) {
   const std::size_t large = argc > 1 ? std::strtoul(argv[1], nullptr, 10) : 400;
   bool ok = true;
-  std::printf("| phantom | method | truth grains | recall | precision | mean IoU | over / under | b/a error | c/b error "
-              "| D50 error | seconds |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf(
+      "| phantom | method | truth grains | recall | precision | mean IoU | over / under | b/a error | c/b error "
+      "| D50 error | seconds |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (int artefacts = 0; artefacts < 2; ++artefacts) {
     for (std::uint64_t seed : {1, 2, 3}) {
       PhantomSpec s;
@@ -72,8 +70,8 @@ int main(int argc, char** argv) {
       s.seed = seed;
       if (artefacts) s.cupping = 0.2, s.ring_amplitude = 8.0;
       const Phantom p = make_phantom(s);
-      const std::string name = std::string(artefacts ? "160^3, cupping 0.2 + rings 8" : "160^3") + ", seed " +
-                               std::to_string(seed);
+      const std::string name =
+          std::string(artefacts ? "160^3, cupping 0.2 + rings 8" : "160^3") + ", seed " + std::to_string(seed);
       SegmentOptions o;
       o.correct_cupping = artefacts;
       ok = print(name.c_str(), "watershed (default)", evaluate(p, o), true) && ok;
@@ -86,21 +84,22 @@ int main(int argc, char** argv) {
       }
     }
   }
-  // Large volume: time and peak memory of the segmentation alone.
+  // Larger grains (30 voxels across), then a large volume of the default
+  // phantom: its time is the speed target.
+  {
+    PhantomSpec s;
+    s.dims = {256, 256, 256};
+    s.voxel_size = 6e-6;
+    s.mean_diameter_vox = 30;
+    ok =
+        print("256^3, 30-voxel grains", "watershed (default)", evaluate(make_phantom(s), SegmentOptions{}), true) && ok;
+  }
   PhantomSpec s;
   s.dims = {large, large, large};
   s.voxel_size = 6e-6;
-  s.mean_diameter_vox = 30;
-  const Phantom p = make_phantom(s);
-  rusage before{};
-  getrusage(RUSAGE_SELF, &before);
-  const Row r = evaluate(p, SegmentOptions{});
-  rusage after{};
-  getrusage(RUSAGE_SELF, &after);
-  const std::string name = std::to_string(large) + "^3, 30-voxel grains";
+  const Row r = evaluate(make_phantom(s), SegmentOptions{});
+  const std::string name = std::to_string(large) + "^3";
   ok = print(name.c_str(), "watershed (default)", r, true) && ok;
-  std::printf("\npeak resident memory of the process: %.0f MiB (volume %zu voxels: %.1f bytes per voxel)\n",
-              after.ru_maxrss / 1024.0, p.gray.size(), after.ru_maxrss * 1024.0 / static_cast<double>(p.gray.size()));
   if (r.seconds > 20.0) ok = false;
   std::printf("%s\n", ok ? "all targets met" : "SOME TARGET MISSED");
   return ok ? 0 : 1;

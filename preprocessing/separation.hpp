@@ -17,7 +17,7 @@ namespace regolith::prep {
 
 struct SeparationSettings {
   double h = 0.0;            // watershed: marker dynamic in voxels; 0 picks it from the distance map
-  double merge_ratio = 0.2;  // watershed: merge neighbours whose saddle is within this share of the lower peak
+  double merge_ratio = 0.3;  // watershed: merge neighbours whose saddle is within this share of the lower peak
   int erosions = 4;          // erosion: K (the paper found 4 best)
   Neighbourhood erosion_neighbourhood = Neighbourhood::six;
 };
