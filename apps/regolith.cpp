@@ -1,4 +1,5 @@
 // The regolith command-line tool: `regolith demo` and `regolith run`.
+#include "apps/clump_command.hpp"
 #include "apps/commands.hpp"
 #include "apps/phantom_command.hpp"
 #include "apps/segment_command.hpp"
@@ -94,6 +95,28 @@ int main(int argc, char** argv) {
   ph_cmd->add_option("--seed", ph.spec.seed, "random seed")->capture_default_str();
   ph_cmd->add_flag("--quiet", ph.quiet, "print nothing on success");
 
+  regolith::ClumpCommandOptions cl;
+  auto* cl_cmd =
+      app.add_subcommand("clump", "fit every grain of a GRAINS.h5 with a rigid clump of K spheres; write LIBRARY.h5");
+  cl_cmd->add_option("GRAINS", cl.grains, "GRAINS.h5 from regolith segment")->required()->check(CLI::ExistingFile);
+  cl_cmd->add_option("--spheres", cl.settings.fit.spheres, "spheres per grain K")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
+  cl_cmd
+      ->add_option("--method", cl.settings.method, "attraction (virtual attraction) or inscribed (greedy EDT spheres)")
+      ->capture_default_str()
+      ->check(CLI::IsMember({"attraction", "inscribed"}));
+  cl_cmd->add_option("--out", cl.out, "LIBRARY.h5 to write")->required();
+  cl_cmd->add_option("--csv", cl.csv, "write CLUMPS.csv (label,x,y,z,r in voxels of the label volume)");
+  cl_cmd->add_option("--json", cl.json, "write a JSON report");
+  cl_cmd->add_option("--plots", cl.plots, "write the Es histogram and mean Es against K into this directory");
+  cl_cmd->add_option("--density", cl.settings.density, "grain density, kg/m^3")
+      ->capture_default_str()
+      ->check(CLI::PositiveNumber);
+  cl_cmd->add_flag("--border-grains", cl.settings.include_border_grains, "also fit grains cut by the field of view");
+  cl_cmd->add_option("--threads", cl.threads, "worker threads (default: all cores)");
+  cl_cmd->add_flag("--quiet", cl.quiet, "print nothing on success");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*demo_cmd) return regolith::demo_command(demo, common);
@@ -102,6 +125,7 @@ int main(int argc, char** argv) {
       ph.spec.dims = {phantom_size, phantom_size, phantom_size};
       return regolith::phantom_command(ph);
     }
+    if (*cl_cmd) return regolith::clump_command(cl);
     if (*seg_cmd) {
       seg.options.separation.erosion_neighbourhood =
           separation_nb == "26" ? regolith::prep::Neighbourhood::twenty_six : regolith::prep::Neighbourhood::six;

@@ -8,12 +8,12 @@ set_target_properties(regolith_atomic_file PROPERTIES POSITION_INDEPENDENT_CODE 
 
 # State, integration and the Simulation that composes them; the public library.
 add_library(regolith_engine clump_template.cpp stability.cpp integrator.cpp simulation.cpp
-            particle_csv.cpp run_scenario.cpp lattice_fill.cpp)
+            particle_csv.cpp run_scenario.cpp lattice_fill.cpp grain_library_templates.cpp)
 add_library(regolith::engine ALIAS regolith_engine)
 target_include_directories(regolith_engine PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/regolith>)
 target_link_libraries(regolith_engine PUBLIC regolith_kernels regolith_atomic_file Eigen3::Eigen TBB::tbb
-                      PRIVATE tomlplusplus::tomlplusplus $<BUILD_INTERFACE:regolith_warnings>)
+                      PRIVATE tomlplusplus::tomlplusplus regolith_preprocessing $<BUILD_INTERFACE:regolith_warnings>)
 set_target_properties(regolith_engine PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME engine)
 set_target_properties(regolith_kernels PROPERTIES EXPORT_NAME kernels)

@@ -14,12 +14,13 @@ set(REGOLITH_TEST_TOPICS
     test_determinism
     test_validation_errors
     test_neighbor_list
-    test_clump_template)
+    test_clump_template
+    test_grain_library_templates)
 
 foreach(topic IN LISTS REGOLITH_TEST_TOPICS)
   add_executable(${topic} ${topic}.cpp)
   target_include_directories(${topic} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(${topic} PRIVATE regolith::engine GTest::gtest_main regolith_warnings)
+  target_link_libraries(${topic} PRIVATE regolith::engine regolith_preprocessing GTest::gtest_main regolith_warnings)
   gtest_discover_tests(${topic} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endforeach()
 
