@@ -4,6 +4,8 @@
 #include "apps/phantom_command.hpp"
 #include "apps/segment_command.hpp"
 
+#include "engine/parallel.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <cstdio>
@@ -93,6 +95,7 @@ int main(int argc, char** argv) {
   ph_cmd->add_option("--rings", ph.spec.ring_amplitude, "ring artefact amplitude (gray levels)")->capture_default_str();
   ph_cmd->add_option("--noise", ph.spec.noise_sd, "noise sd (gray levels)")->capture_default_str();
   ph_cmd->add_option("--seed", ph.spec.seed, "random seed")->capture_default_str();
+  ph_cmd->add_option("--threads", common.threads, "worker threads (default: all cores)");
   ph_cmd->add_flag("--quiet", ph.quiet, "print nothing on success");
 
   regolith::ClumpCommandOptions cl;
@@ -122,6 +125,7 @@ int main(int argc, char** argv) {
     if (*demo_cmd) return regolith::demo_command(demo, common);
     if (*run_cmd) return regolith::run_command(scenario, overrides, common);
     if (*ph_cmd) {
+      const regolith::ThreadLimit limit(common.threads);
       ph.spec.dims = {phantom_size, phantom_size, phantom_size};
       return regolith::phantom_command(ph);
     }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <tbb/blocked_range.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
@@ -15,6 +16,20 @@
 #include <vector>
 
 namespace regolith {
+
+/// Caps every parallel loop of the process, in every Executor, at `threads`
+/// while it lives (threads <= 0: no cap). For command-line tools; an embedding
+/// program sizes its Executors instead.
+class ThreadLimit {
+ public:
+  explicit ThreadLimit(int threads)
+      : control_(threads > 0 ? std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism,
+                                                                     static_cast<std::size_t>(threads))
+                             : nullptr) {}
+
+ private:
+  std::unique_ptr<tbb::global_control> control_;
+};
 
 class Executor {
  public:

@@ -3,8 +3,8 @@
 // phantom_imaging.cpp.
 #include "preprocessing/phantom.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "engine/parallel.hpp"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -18,6 +18,14 @@
 
 namespace regolith::prep {
 namespace {
+
+// [begin, end) of a parallel loop, in the loop's own index type.
+template <class T>
+struct IndexRange {
+  std::size_t first, last;
+  T begin() const { return static_cast<T>(first); }
+  T end() const { return static_cast<T>(last); }
+};
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
@@ -571,7 +579,8 @@ Phantom make_phantom(const PhantomSpec& spec) {
     }
     const int s = spec.supersample;
     const double weight = 1.0 / (s * s);
-    tbb::parallel_for(tbb::blocked_range<int>(0, nz), [&](const tbb::blocked_range<int>& range) {
+    Executor().for_range(static_cast<std::size_t>(nz), 1, [&](std::size_t range_begin, std::size_t range_end) {
+      const IndexRange<int> range{range_begin, range_end};
       Spans spans;
       for (int z = range.begin(); z != range.end(); ++z)
         for (int y = 0; y < ny; ++y) {

@@ -2,8 +2,8 @@
 // and the grain table measured from a label volume.
 #include "preprocessing/phantom.hpp"
 
-#include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
+#include "engine/parallel.hpp"
+
 #include <Eigen/Dense>
 
 #include <algorithm>
@@ -16,6 +16,14 @@
 
 namespace regolith::prep {
 namespace {
+
+// [begin, end) of a parallel loop, in the loop's own index type.
+template <class T>
+struct IndexRange {
+  std::size_t first, last;
+  T begin() const { return static_cast<T>(first); }
+  T end() const { return static_cast<T>(last); }
+};
 
 std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser
   x += 0x9E3779B97F4A7C15ull;
@@ -78,7 +86,8 @@ void blur(std::vector<float>& data, const Dims& d, double sigma) {
   const int nx = static_cast<int>(d.nx), ny = static_cast<int>(d.ny), nz = static_cast<int>(d.nz);
   const auto clamp = [](int i, int n) { return std::clamp(i, 0, n - 1); };
   // x: every line of every slice.
-  tbb::parallel_for(tbb::blocked_range<int>(0, ny * nz), [&](const tbb::blocked_range<int>& range) {
+  Executor().for_range(static_cast<std::size_t>(ny * nz), 1, [&](std::size_t range_begin, std::size_t range_end) {
+    const IndexRange<int> range{range_begin, range_end};
     std::vector<float> line(static_cast<std::size_t>(nx));
     for (int l = range.begin(); l != range.end(); ++l) {
       float* p = &data[static_cast<std::size_t>(l) * nx];
@@ -97,7 +106,8 @@ void blur(std::vector<float>& data, const Dims& d, double sigma) {
     const int n = axis == 1 ? ny : nz, outer = axis == 1 ? nz : ny;
     const std::size_t stride = axis == 1 ? static_cast<std::size_t>(nx) : plane;
     const std::size_t base_step = axis == 1 ? plane : static_cast<std::size_t>(nx);
-    tbb::parallel_for(tbb::blocked_range<int>(0, outer), [&](const tbb::blocked_range<int>& range) {
+    Executor().for_range(static_cast<std::size_t>(outer), 1, [&](std::size_t range_begin, std::size_t range_end) {
+      const IndexRange<int> range{range_begin, range_end};
       std::vector<float> copy(static_cast<std::size_t>(n) * nx);
       for (int o = range.begin(); o != range.end(); ++o) {
         float* base = &data[static_cast<std::size_t>(o) * base_step];
@@ -127,7 +137,8 @@ GrayVolume image_phantom(const PhantomSpec& spec, Volume<float> solid) {
   const std::vector<float> wall = spec.vessel ? wall_fraction(spec) : std::vector<float>(plane, 0.0f);
   const float g_void = static_cast<float>(spec.gray_void), g_solid = static_cast<float>(spec.gray_solid);
   const float g_wall = static_cast<float>(spec.gray_vessel);
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, d.nz), [&](const tbb::blocked_range<std::size_t>& range) {
+  Executor().for_range(static_cast<std::size_t>(d.nz), 1, [&](std::size_t range_begin, std::size_t range_end) {
+    const IndexRange<std::size_t> range{range_begin, range_end};
     for (std::size_t z = range.begin(); z != range.end(); ++z)
       for (std::size_t i = 0; i < plane; ++i) {
         float& v = solid.data[z * plane + i];
@@ -164,7 +175,8 @@ GrayVolume image_phantom(const PhantomSpec& spec, Volume<float> solid) {
   gray.bits = 8;
   gray.data.assign(d.count(), 0);
   const std::uint64_t key = mix(spec.seed ^ 0x6e6f697365ull);  // "noise"
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, d.nz), [&](const tbb::blocked_range<std::size_t>& range) {
+  Executor().for_range(static_cast<std::size_t>(d.nz), 1, [&](std::size_t range_begin, std::size_t range_end) {
+    const IndexRange<std::size_t> range{range_begin, range_end};
     for (std::size_t z = range.begin(); z != range.end(); ++z)
       for (std::size_t i = 0; i < plane; i += 2) {
         const auto [g0, g1] = spec.noise_sd > 0.0 ? gaussian_pair(key, z * plane + i) : std::pair{0.0, 0.0};
