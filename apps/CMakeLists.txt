@@ -5,4 +5,5 @@ target_link_libraries(regolith PRIVATE regolith_engine regolith_preprocessing CL
 target_compile_definitions(regolith PRIVATE
   REGOLITH_SOURCE_SCRIPT_DIR="${PROJECT_SOURCE_DIR}/scripts"
   REGOLITH_INSTALLED_SCRIPT_DIR="${CMAKE_INSTALL_FULL_DATADIR}/regolith/scripts")
-install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_segmentation.py ${PROJECT_SOURCE_DIR}/scripts/plot_clumps.py DESTINATION ${CMAKE_INSTALL_DATADIR}/regolith/scripts)
+install(FILES ${PROJECT_SOURCE_DIR}/scripts/plot_common.py ${PROJECT_SOURCE_DIR}/scripts/plot_segmentation.py
+              ${PROJECT_SOURCE_DIR}/scripts/plot_clumps.py DESTINATION ${CMAKE_INSTALL_DATADIR}/regolith/scripts)

@@ -17,6 +17,15 @@
 
 namespace regolith {
 
+/// [begin, end) of an Executor::for_range sub-range in a loop's own index type,
+/// for loops written as `for (T i = range.begin(); i != range.end(); ++i)`.
+template <class T>
+struct IndexRange {
+  std::size_t first, last;
+  T begin() const { return static_cast<T>(first); }
+  T end() const { return static_cast<T>(last); }
+};
+
 /// Caps every parallel loop of the process, in every Executor, at `threads`
 /// while it lives (threads <= 0: no cap). For command-line tools; an embedding
 /// program sizes its Executors instead.

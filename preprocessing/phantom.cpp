@@ -19,14 +19,6 @@
 namespace regolith::prep {
 namespace {
 
-// [begin, end) of a parallel loop, in the loop's own index type.
-template <class T>
-struct IndexRange {
-  std::size_t first, last;
-  T begin() const { return static_cast<T>(first); }
-  T end() const { return static_cast<T>(last); }
-};
-
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 

@@ -17,14 +17,6 @@
 namespace regolith::prep {
 namespace {
 
-// [begin, end) of a parallel loop, in the loop's own index type.
-template <class T>
-struct IndexRange {
-  std::size_t first, last;
-  T begin() const { return static_cast<T>(first); }
-  T end() const { return static_cast<T>(last); }
-};
-
 std::uint64_t mix(std::uint64_t x) {  // splitmix64 finaliser
   x += 0x9E3779B97F4A7C15ull;
   x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;

@@ -8,19 +8,10 @@ import json
 import os
 import sys
 
-import matplotlib
-
-matplotlib.use("Agg")
-import matplotlib.pyplot as plt  # noqa: E402
+from plot_common import plt, save
 
 PAPER_MEAN_ES_K10 = 0.059  # Matsushima et al. (2009), 300 FJS-1 grains, ten spheres
 
-
-def save(fig, path):
-    tmp = path + ".tmp.png"
-    fig.savefig(tmp, dpi=120, bbox_inches="tight")
-    plt.close(fig)
-    os.replace(tmp, path)
 
 
 def main(out):
