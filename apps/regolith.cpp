@@ -63,6 +63,11 @@ int main(int argc, char** argv) {
                    "watershed: merge neighbours whose saddle is within this share of the lower peak (0: never)")
       ->capture_default_str()
       ->check(CLI::Range(0.0, 1.0));
+  seg_cmd
+      ->add_option("--neck-contrast", seg.options.neck_contrast,
+                   "watershed: merge regions whose boundary is within this share of the contrast below solid (0: off)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 1.0));
   seg_cmd->add_option("--threshold", seg.options.threshold_rule, "threshold rule: valley (the paper) or otsu")
       ->capture_default_str()
       ->check(CLI::IsMember({"valley", "otsu"}));

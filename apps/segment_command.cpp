@@ -37,6 +37,7 @@ nlohmann::json report_json(const prep::SegmentResult& r, const SegmentCommandOpt
   if (o.options.method == "watershed") {
     method["h_voxels"] = r.separation.h_used;
     method["merge_ratio"] = o.options.separation.merge_ratio;
+    method["neck_contrast"] = o.options.neck_contrast;
   }
   if (o.options.method == "erosion") {
     method["erosions"] = o.options.separation.erosions;

@@ -1,6 +1,8 @@
 #include "preprocessing/segment.hpp"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace regolith::prep {
 namespace {
@@ -31,6 +33,8 @@ ThresholdReport thresholds(const Histogram& h, const std::string& rule) {
 
 SegmentResult segment(GrayVolume gray, const SegmentOptions& options) {
   if (gray.size() == 0) throw InputError("segment: the volume is empty");
+  if (gray.size() >= (std::size_t{1} << 32))
+    throw InputError("segment: volumes of 2^32 voxels or more are not supported (32-bit voxel indices)");
   if (!(gray.voxel_size > 0.0)) throw InputError("segment: the voxel size is unknown (give --voxel-size)");
   const SeparationMethod* method = find_separation_method(options.method);
   if (!method) throw InputError("segment: unknown separation method '" + options.method + "'");
@@ -56,11 +60,23 @@ SegmentResult segment(GrayVolume gray, const SegmentOptions& options) {
 
   MaskVolume mask(gray.dims, gray.voxel_size, 0);
   for (std::size_t i = 0; i < gray.size(); ++i) mask.data[i] = roi.data[i] && gray.data[i] > r.threshold.used;
-  // Neither the gray levels nor the region of interest are needed any more.
+  // Only an 8-bit copy of the gray levels stays, for the seam test of the
+  // watershed's merge; the rest is not needed any more.
+  SeparationSettings separation = options.separation;
+  Volume<std::uint8_t> gray8;
+  if (options.neck_contrast > 0.0 && options.method == "watershed") {
+    const double lo = r.histogram.min_level, hi = std::max(r.histogram.max_level, r.histogram.min_level + 1);
+    auto to8 = [&](double v) { return std::clamp(std::round(255.0 * (v - lo) / (hi - lo)), 0.0, 255.0); };
+    gray8 = Volume<std::uint8_t>(gray.dims, gray.voxel_size, 0);
+    for (std::size_t i = 0; i < gray.size(); ++i) gray8.data[i] = static_cast<std::uint8_t>(to8(gray.data[i]));
+    const double solid = r.threshold.valley.solid_peak, contrast = solid - r.threshold.valley.void_peak;
+    separation.gray = &gray8;
+    separation.neck_level = to8(solid - options.neck_contrast * contrast);
+  }
   std::vector<std::uint16_t>().swap(gray.data);
   std::vector<std::uint8_t>().swap(roi.data);
   LabelVolume labels;
-  r.separation = method->run(mask, options.separation, exec, labels);
+  r.separation = method->run(std::move(mask), separation, exec, labels);
   timer.lap("separation");
 
   // Drop phantom grains and relabel the rest 1..N in order.

@@ -24,6 +24,10 @@ struct SegmentOptions {
   std::string threshold_rule = "valley";  // or "otsu"
   double min_diameter = 3.0e-5;           // m; the paper's phantom-grain cut-off
   bool correct_cupping = false;
+  /// Watershed: a boundary between two regions brighter than the solid peak
+  /// minus this share of the solid-void contrast is a neck inside one grain,
+  /// and the regions are merged (0: off).
+  double neck_contrast = 0.05;
   bool border_grains_in_stats = false;
   double vessel_margin = 1.0;  // voxels kept clear of the wall's inner face
   int threads = 0;

@@ -43,16 +43,18 @@ double automatic_h(const Volume<S>& squared) {
 // a neck. Relative, so it needs no grain size. Edges are taken from the highest
 // saddle down, as in a merge tree. Returns the number of labels left.
 template <class S>
-std::uint32_t merge_shallow_regions(const Volume<S>& squared, double ratio, std::uint32_t count, LabelVolume& labels) {
+std::uint32_t merge_shallow_regions(const Volume<S>& squared, const SeparationSettings& s, std::uint32_t count,
+                                    LabelVolume& labels) {
   const Dims d = labels.dims;
   std::vector<float> peak(count + 1, 0.0f);
-  std::unordered_map<std::uint64_t, float> saddle;
-  auto depth = [&](std::size_t i) { return std::sqrt(static_cast<float>(squared.data[i])); };
-  auto edge = [&](std::uint32_t a, std::uint32_t b, float s) {
-    const std::uint64_t key = (static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b);
-    float& v = saddle[key];
-    v = std::max(v, s);
+  struct Boundary {
+    float saddle = 0.0f;
+    std::uint32_t faces = 0;
+    double gray = 0.0;  // summed over the faces, both sides
   };
+  std::unordered_map<std::uint64_t, Boundary> boundary;
+  const bool seams = s.gray != nullptr && s.neck_level > 0.0;
+  auto depth = [&](std::size_t i) { return std::sqrt(static_cast<float>(squared.data[i])); };
   for (std::size_t z = 0; z < d.nz; ++z)
     for (std::size_t y = 0; y < d.ny; ++y)
       for (std::size_t x = 0; x < d.nx; ++x) {
@@ -64,7 +66,11 @@ std::uint32_t merge_shallow_regions(const Volume<S>& squared, double ratio, std:
         auto look = [&](bool inside, std::size_t q) {
           if (!inside) return;
           const std::uint32_t b = labels.data[q];
-          if (b && b != a) edge(a, b, std::min(da, depth(q)));
+          if (!b || b == a) return;
+          Boundary& e = boundary[(static_cast<std::uint64_t>(std::min(a, b)) << 32) | std::max(a, b)];
+          e.saddle = std::max(e.saddle, std::min(da, depth(q)));
+          ++e.faces;
+          if (seams) e.gray += s.gray->data[at] + s.gray->data[q];
         };
         look(x + 1 < d.nx, at + 1);
         look(y + 1 < d.ny, at + d.nx);
@@ -73,11 +79,17 @@ std::uint32_t merge_shallow_regions(const Volume<S>& squared, double ratio, std:
   struct Edge {
     std::uint32_t a, b;
     float s;
+    bool bright;
   };
   std::vector<Edge> edges;
-  edges.reserve(saddle.size());
-  for (const auto& [key, s] : saddle)
-    edges.push_back({static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key & 0xffffffffu), s});
+  edges.reserve(boundary.size());
+  for (const auto& [key, e] : boundary) {
+    // Two grains in contact leave a darker seam (partial volume across the
+    // contact); a neck inside one grain is solid through.
+    const bool bright = seams && e.faces >= 8 && e.gray / (2.0 * e.faces) > s.neck_level;
+    edges.push_back(
+        {static_cast<std::uint32_t>(key >> 32), static_cast<std::uint32_t>(key & 0xffffffffu), e.saddle, bright});
+  }
   // Highest saddle first; ties by label pair, so the result does not depend on
   // the hash map's order.
   std::sort(edges.begin(), edges.end(),
@@ -92,7 +104,8 @@ std::uint32_t merge_shallow_regions(const Volume<S>& squared, double ratio, std:
     const std::uint32_t ra = find(e.a), rb = find(e.b);
     if (ra == rb) continue;
     const float low = std::min(peak[ra], peak[rb]);
-    if (low - e.s >= static_cast<float>(ratio) * low) continue;
+    const bool shallow = low - e.s < static_cast<float>(s.merge_ratio) * low;
+    if (!shallow && !e.bright) continue;
     const std::uint32_t keep = std::min(ra, rb), gone = std::max(ra, rb);
     parent[gone] = keep;
     peak[keep] = std::max(peak[ra], peak[rb]);
@@ -107,40 +120,41 @@ std::uint32_t merge_shallow_regions(const Volume<S>& squared, double ratio, std:
 }
 
 template <class S>
-SeparationReport watershed_on(const Volume<S>& squared, const MaskVolume& mask, const SeparationSettings& s,
-                              LabelVolume& labels) {
+SeparationReport watershed_on(const Volume<S>& squared, const SeparationSettings& s, LabelVolume& labels) {
   SeparationReport r;
   r.h_used = s.h > 0.0 ? s.h : automatic_h(squared);
   r.markers = hmaxima_markers(squared, r.h_used, labels);
-  r.labels = flood_from_markers(squared, mask, labels);
-  if (s.merge_ratio > 0.0) r.labels = merge_shallow_regions(squared, s.merge_ratio, r.labels, labels);
+  r.labels = flood_from_markers(squared, labels);
+  r.labels = merge_shallow_regions(squared, s, r.labels, labels);
   return r;
 }
 
 }  // namespace
 
-SeparationReport separate_watershed(const MaskVolume& mask, const SeparationSettings& s, const Executor& exec,
+SeparationReport separate_watershed(MaskVolume&& mask, const SeparationSettings& s, const Executor& exec,
                                     LabelVolume& labels) {
   Volume<std::uint32_t> squared = squared_distance_transform(mask, exec);
+  MaskVolume().data.swap(mask.data);  // the distance map is 0 exactly off the mask
   // Grains less than 256 voxels deep (nearly always) fit 16-bit squared
   // distances: half the memory of the largest volume held.
   const std::uint32_t deepest = *std::max_element(squared.data.begin(), squared.data.end());
-  if (deepest > 65535) return watershed_on(squared, mask, s, labels);
+  if (deepest > 65535) return watershed_on(squared, s, labels);
   Volume<std::uint16_t> narrow(squared.dims, squared.voxel_size, 0);
   for (std::size_t i = 0; i < squared.size(); ++i) narrow.data[i] = static_cast<std::uint16_t>(squared.data[i]);
   Volume<std::uint32_t>().data.swap(squared.data);
-  return watershed_on(narrow, mask, s, labels);
+  return watershed_on(narrow, s, labels);
 }
 
-SeparationReport separate_erosion(const MaskVolume& mask, const SeparationSettings& s, const Executor&,
+SeparationReport separate_erosion(MaskVolume&& mask, const SeparationSettings& s, const Executor&,
                                   LabelVolume& labels) {
   const int k = std::clamp(s.erosions, 0, 254);
   const Volume<std::uint8_t> depth = erosion_depth(mask, s.erosion_neighbourhood, static_cast<std::uint8_t>(k + 1));
-  MaskVolume core(mask.dims, mask.voxel_size, 0);
-  for (std::size_t i = 0; i < mask.size(); ++i) core.data[i] = depth.data[i] > k;
+  MaskVolume().data.swap(mask.data);  // the depth is 0 exactly off the mask
+  MaskVolume core(depth.dims, depth.voxel_size, 0);
+  for (std::size_t i = 0; i < depth.size(); ++i) core.data[i] = depth.data[i] > k;
   SeparationReport r;
   r.markers = label_components(core, Neighbourhood::six, labels);
-  r.labels = flood_from_markers(depth, mask, labels);
+  r.labels = flood_from_markers(depth, labels);
   return r;
 }
 

@@ -2,7 +2,8 @@
 // default: Euclidean distance map, h-maxima markers, marker-controlled flooding)
 // and `erosion` (the paper: erode K times, label the clusters, give the eroded
 // voxels back to their clusters in order of depth). Adding a method is a
-// function with the SeparationFn signature and a row in separation_methods.
+// function with the SeparationFn signature (it takes the mask over, so it can
+// free it once its relief is made) and a row in separation_methods.
 #pragma once
 
 #include "engine/parallel.hpp"
@@ -18,7 +19,11 @@ namespace regolith::prep {
 struct SeparationSettings {
   double h = 0.0;            // watershed: marker dynamic in voxels; 0 picks it from the distance map
   double merge_ratio = 0.3;  // watershed: merge neighbours whose saddle is within this share of the lower peak
-  int erosions = 4;          // erosion: K (the paper found 4 best)
+  // Watershed: merge neighbours whose shared boundary is as bright as solid
+  // (mean gray above neck_level: a neck, not a contact). Off without gray.
+  const Volume<std::uint8_t>* gray = nullptr;
+  double neck_level = 0.0;
+  int erosions = 4;  // erosion: K (the paper found 4 best)
   Neighbourhood erosion_neighbourhood = Neighbourhood::six;
 };
 
@@ -28,11 +33,11 @@ struct SeparationReport {
   std::uint32_t markers = 0;
 };
 
-using SeparationFn = SeparationReport (*)(const MaskVolume&, const SeparationSettings&, const Executor&, LabelVolume&);
+using SeparationFn = SeparationReport (*)(MaskVolume&&, const SeparationSettings&, const Executor&, LabelVolume&);
 
-SeparationReport separate_watershed(const MaskVolume& mask, const SeparationSettings& s, const Executor& exec,
+SeparationReport separate_watershed(MaskVolume&& mask, const SeparationSettings& s, const Executor& exec,
                                     LabelVolume& labels);
-SeparationReport separate_erosion(const MaskVolume& mask, const SeparationSettings& s, const Executor& exec,
+SeparationReport separate_erosion(MaskVolume&& mask, const SeparationSettings& s, const Executor& exec,
                                   LabelVolume& labels);
 
 struct SeparationMethod {

@@ -1,7 +1,5 @@
 #include "preprocessing/watershed.hpp"
 
-#include "preprocessing/connected_components.hpp"
-
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -55,7 +53,7 @@ std::uint16_t fixed_depth(S squared) {
 template <class S>
 void reconstruct_by_dilation(const std::vector<S>& squared, std::vector<std::uint16_t>& j, const Dims& d) {
   auto mask_f = [&](std::size_t i) { return fixed_depth(squared[i]); };
-  auto scan = [&](bool forward, std::deque<std::size_t>* fifo) {
+  auto scan = [&](bool forward, std::deque<std::uint32_t>* fifo) {
     const std::size_t sy = d.nx, sz = d.nx * d.ny;
     for (std::size_t kz = 0; kz < d.nz; ++kz)
       for (std::size_t ky = 0; ky < d.ny; ++ky)
@@ -82,11 +80,11 @@ void reconstruct_by_dilation(const std::vector<S>& squared, std::vector<std::uin
           if (x + 1 < d.nx) check(at + 1);
           if (y + 1 < d.ny) check(at + sy);
           if (z + 1 < d.nz) check(at + sz);
-          if (push) fifo->push_back(at);
+          if (push) fifo->push_back(static_cast<std::uint32_t>(at));
         }
   };
   scan(true, nullptr);
-  std::deque<std::size_t> fifo;
+  std::deque<std::uint32_t> fifo;  // 32-bit voxel indices: segment() refuses larger volumes
   scan(false, &fifo);
   while (!fifo.empty()) {
     const std::size_t p = fifo.front();
@@ -94,7 +92,7 @@ void reconstruct_by_dilation(const std::vector<S>& squared, std::vector<std::uin
     for_face_neighbours(d, p, [&](std::size_t q) {
       if (j[q] < j[p] && mask_f(q) != j[q]) {
         j[q] = std::min(j[p], mask_f(q));
-        fifo.push_back(q);
+        fifo.push_back(static_cast<std::uint32_t>(q));
       }
     });
   }
@@ -147,22 +145,23 @@ std::uint32_t hmaxima_markers(const Volume<S>& squared_distance, double h, Label
 }
 
 template <class Relief>
-std::uint32_t flood_from_markers(const Volume<Relief>& relief, const MaskVolume& mask, LabelVolume& labels) {
-  const Dims d = mask.dims;
+std::uint32_t flood_from_markers(const Volume<Relief>& relief, LabelVolume& labels) {
+  const Dims d = relief.dims;
+  auto inside = [&](std::size_t i) { return relief.data[i] != 0; };
   const std::size_t n = d.count();
   Relief top = 0;
   for (std::size_t i = 0; i < n; ++i)
-    if (mask.data[i]) top = std::max(top, relief.data[i]);
+    if (inside(i)) top = std::max(top, relief.data[i]);
   std::vector<std::vector<std::uint32_t>> bucket(static_cast<std::size_t>(top) + 1);
   std::uint32_t count = 0;
   for (std::size_t i = 0; i < n; ++i) count = std::max(count, labels.data[i] == kQueued ? 0 : labels.data[i]);
   auto enqueue = [&](std::size_t q, Relief level) {
-    if (!mask.data[q] || labels.data[q] != 0) return;
+    if (!inside(q) || labels.data[q] != 0) return;
     labels.data[q] = kQueued;
     bucket[std::min(relief.data[q], level)].push_back(static_cast<std::uint32_t>(q));
   };
   for (std::size_t i = 0; i < n; ++i)
-    if (labels.data[i] != 0 && labels.data[i] != kQueued && mask.data[i])
+    if (labels.data[i] != 0 && labels.data[i] != kQueued && inside(i))
       for_face_neighbours(d, i, [&](std::size_t q) { enqueue(q, top); });
   for (std::size_t level = bucket.size(); level-- > 0;) {
     auto& b = bucket[level];
@@ -179,26 +178,30 @@ std::uint32_t flood_from_markers(const Volume<Relief>& relief, const MaskVolume&
     }
     std::vector<std::uint32_t>().swap(b);
   }
-  // Components no marker reached get labels of their own.
-  bool any = false;
-  for (std::size_t i = 0; i < n && !any; ++i) any = mask.data[i] && labels.data[i] == 0;
-  if (!any) return count;
-  MaskVolume left(d, mask.voxel_size, 0);
-  for (std::size_t i = 0; i < n; ++i) left.data[i] = mask.data[i] && labels.data[i] == 0;
-  LabelVolume extra;
-  label_components(left, Neighbourhood::six, extra);
-  for (std::size_t i = 0; i < n; ++i)
-    if (extra.data[i]) {
-      labels.data[i] = count + extra.data[i];
-    }
+  // Components no marker reached get labels of their own, in raster order of
+  // their first voxel, filled in place (no second label volume).
   std::uint32_t total = count;
-  for (std::uint32_t e : extra.data) total = std::max(total, count + e);
+  std::vector<std::uint32_t> stack;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!inside(i) || labels.data[i] != 0) continue;
+    labels.data[i] = ++total;
+    stack.assign(1, static_cast<std::uint32_t>(i));
+    while (!stack.empty()) {
+      const std::size_t p = stack.back();
+      stack.pop_back();
+      for_face_neighbours(d, p, [&](std::size_t q) {
+        if (!inside(q) || labels.data[q] != 0) return;
+        labels.data[q] = total;
+        stack.push_back(static_cast<std::uint32_t>(q));
+      });
+    }
+  }
   return total;
 }
 
-template std::uint32_t flood_from_markers(const Volume<std::uint32_t>&, const MaskVolume&, LabelVolume&);
-template std::uint32_t flood_from_markers(const Volume<std::uint16_t>&, const MaskVolume&, LabelVolume&);
-template std::uint32_t flood_from_markers(const Volume<std::uint8_t>&, const MaskVolume&, LabelVolume&);
+template std::uint32_t flood_from_markers(const Volume<std::uint32_t>&, LabelVolume&);
+template std::uint32_t flood_from_markers(const Volume<std::uint16_t>&, LabelVolume&);
+template std::uint32_t flood_from_markers(const Volume<std::uint8_t>&, LabelVolume&);
 template std::uint32_t hmaxima_markers(const Volume<std::uint32_t>&, double, LabelVolume&);
 template std::uint32_t hmaxima_markers(const Volume<std::uint16_t>&, double, LabelVolume&);
 

@@ -22,15 +22,16 @@ std::uint32_t hmaxima_markers(const Volume<Squared>& squared_distance, double h,
 extern template std::uint32_t hmaxima_markers(const Volume<std::uint32_t>&, double, LabelVolume&);
 extern template std::uint32_t hmaxima_markers(const Volume<std::uint16_t>&, double, LabelVolume&);
 
-/// Grows the labels (markers in, result out) into the voxels where mask != 0,
-/// in decreasing order of relief, 6-connected. Mask voxels no marker reaches
+/// Grows the labels (markers in, result out) into the voxels where relief > 0
+/// (the distance map and the erosion depth are 0 exactly off the mask), in
+/// decreasing order of relief, 6-connected. Voxels no marker reaches
 /// (a component without a marker) get new labels of their own, one per
 /// 6-connected component. Returns the number of labels.
 template <class Relief>
-std::uint32_t flood_from_markers(const Volume<Relief>& relief, const MaskVolume& mask, LabelVolume& labels);
+std::uint32_t flood_from_markers(const Volume<Relief>& relief, LabelVolume& labels);
 
-extern template std::uint32_t flood_from_markers(const Volume<std::uint32_t>&, const MaskVolume&, LabelVolume&);
-extern template std::uint32_t flood_from_markers(const Volume<std::uint16_t>&, const MaskVolume&, LabelVolume&);
-extern template std::uint32_t flood_from_markers(const Volume<std::uint8_t>&, const MaskVolume&, LabelVolume&);
+extern template std::uint32_t flood_from_markers(const Volume<std::uint32_t>&, LabelVolume&);
+extern template std::uint32_t flood_from_markers(const Volume<std::uint16_t>&, LabelVolume&);
+extern template std::uint32_t flood_from_markers(const Volume<std::uint8_t>&, LabelVolume&);
 
 }  // namespace regolith::prep

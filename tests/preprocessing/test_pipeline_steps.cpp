@@ -145,14 +145,14 @@ TEST(Separation, WatershedSplitsTwoTouchingBallsAndThresholdingDoesNot) {
   LabelVolume plain;
   EXPECT_EQ(label_components(m, Neighbourhood::six, plain), 1u);
   LabelVolume l;
-  const auto r = separate_watershed(m, SeparationSettings{}, Executor(1), l);
+  const auto r = separate_watershed(MaskVolume(m), SeparationSettings{}, Executor(1), l);
   EXPECT_EQ(r.labels, 2u);
   EXPECT_NE(l.at(10, 16, 16), l.at(38, 16, 16));
   // The split sits at the neck.
   EXPECT_EQ(l.at(22, 16, 16), l.at(10, 16, 16));
   EXPECT_EQ(l.at(26, 16, 16), l.at(38, 16, 16));
   LabelVolume e;
-  EXPECT_EQ(separate_erosion(m, SeparationSettings{.erosions = 5}, Executor(1), e).labels, 2u);
+  EXPECT_EQ(separate_erosion(MaskVolume(m), SeparationSettings{.erosions = 5}, Executor(1), e).labels, 2u);
   for (std::size_t i = 0; i < m.size(); ++i) ASSERT_EQ(m.data[i] != 0, e.data[i] != 0);  // every voxel restored
 }
 
