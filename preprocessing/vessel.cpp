@@ -118,9 +118,10 @@ double correct_cupping(GrayVolume& g, const MaskVolume& roi, const VesselFit& v,
   const Dims d = g.dims;
   const double cx = v.found ? v.cx : 0.5 * static_cast<double>(d.nx - 1);
   const double cy = v.found ? v.cy : 0.5 * static_cast<double>(d.ny - 1);
-  const auto bins = static_cast<std::size_t>(std::hypot(d.nx, d.ny) / 2.0) + 2;
-  std::vector<double> solid_sum(bins, 0), solid_n(bins, 0), void_sum(bins, 0), void_n(bins, 0);
   const std::vector<std::size_t> bin = radius_bins(d, cx, cy);
+  // As many bins as the farthest column needs (the axis may be off-centre).
+  const std::size_t bins = *std::max_element(bin.begin(), bin.end()) + 1;
+  std::vector<double> solid_sum(bins, 0), solid_n(bins, 0), void_sum(bins, 0), void_n(bins, 0);
   auto radius_bin = [&](std::size_t x, std::size_t y) { return bin[y * d.nx + x]; };
   for (std::size_t z = 0; z < d.nz; ++z)
     for (std::size_t y = 0; y < d.ny; ++y)
@@ -138,12 +139,13 @@ double correct_cupping(GrayVolume& g, const MaskVolume& roi, const VesselFit& v,
     s_all += solid_sum[b], s_n += solid_n[b], v_all += void_sum[b], v_n += void_n[b];
   if (s_n == 0 || v_n == 0) return 0.0;
   const double solid_ref = s_all / s_n, void_ref = v_all / v_n;
-  // Per-radius levels, pooled over a window wide enough to hold a few hundred
-  // voxels of each phase (the innermost radii have few voxels).
+  // Per-radius levels, pooled over the narrowest window holding enough voxels
+  // of each phase for a level good to about one gray level (the innermost
+  // radii have few voxels); narrow, so that the drift is followed closely.
   std::vector<double> solid_level(bins, solid_ref), void_level(bins, void_ref);
   for (std::size_t b = 0; b < bins; ++b) {
     double ss = solid_sum[b], sn = solid_n[b], vs = void_sum[b], vn = void_n[b];
-    for (std::size_t w = 1; (sn < 500 || vn < 500) && w < bins; ++w) {
+    for (std::size_t w = 1; (sn < 64 || vn < 64) && w < bins; ++w) {
       if (b >= w) ss += solid_sum[b - w], sn += solid_n[b - w], vs += void_sum[b - w], vn += void_n[b - w];
       if (b + w < bins) ss += solid_sum[b + w], sn += solid_n[b + w], vs += void_sum[b + w], vn += void_n[b + w];
     }

@@ -249,3 +249,30 @@ TEST(Vessel, FindsARingWallAndItsAxis) {
     if (inside.data[i] == 40 && (i % 2)) inside.data[i] = 120;
   EXPECT_FALSE(find_vessel(inside, levels).found);
 }
+
+TEST(Vessel, CuppingCorrectionAroundAnOffCentreAxis) {
+  // Solid and void checkerboard whose levels drift with the distance from an
+  // axis near a corner; after the correction the solid level no longer depends
+  // on the radius.
+  GrayVolume g;
+  g.dims = {48, 40, 6};
+  g.voxel_size = 1e-6;
+  g.data.resize(g.dims.count());
+  VesselFit v;
+  v.found = true, v.cx = 3.0, v.cy = 4.0, v.inner_radius = 100, v.outer_radius = 104;
+  for (std::size_t z = 0; z < 6; ++z)
+    for (std::size_t y = 0; y < 40; ++y)
+      for (std::size_t x = 0; x < 48; ++x) {
+        const double r = std::hypot(x - v.cx, y - v.cy), drift = 1.0 - 0.3 * r / 60.0;
+        const bool solid = (x / 2 + y / 2 + z) % 2 == 0;
+        g.at(x, y, z) = static_cast<std::uint16_t>(std::round((solid ? 120.0 : 40.0) * drift));
+      }
+  const MaskVolume roi(g.dims, g.voxel_size, 1);
+  EXPECT_GT(correct_cupping(g, roi, v, 60), 5.0);
+  double near = 0, far = 0;
+  for (std::size_t z = 0; z < 6; ++z) {
+    near = std::max(near, double(g.at(4, 4, z) > 60 ? g.at(4, 4, z) : g.at(5, 4, z)));
+    far = std::max(far, double(g.at(46, 38, z) > 60 ? g.at(46, 38, z) : g.at(47, 38, z)));
+  }
+  EXPECT_NEAR(near, far, 3.0);
+}
