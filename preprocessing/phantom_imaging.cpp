@@ -1,13 +1,12 @@
 // Phantom imaging (vessel wall, gray levels, blur, cupping, rings, noise, 8-bit)
 // and the grain table measured from a label volume.
+#include "preprocessing/grain_measure.hpp"
 #include "preprocessing/phantom.hpp"
 
 #include "engine/parallel.hpp"
 
-#include <Eigen/Dense>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -183,49 +182,28 @@ GrayVolume image_phantom(const PhantomSpec& spec, Volume<float> solid) {
 }
 
 std::vector<PhantomGrain> measure_phantom_grains(const LabelVolume& labels) {
+  // The same measures the segmentation reports (grain_measure.hpp), so truth and
+  // result are compared like with like; one entry per label 1..max, in order.
   std::uint32_t max_label = 0;
   for (const std::uint32_t l : labels.data) max_label = std::max(max_label, l);
-  struct Sums {
-    std::size_t n = 0;
-    std::array<double, 9> s{};  // x, y, z, xx, xy, xz, yy, yz, zz
-    bool border = false;
-  };
-  std::vector<Sums> sums(static_cast<std::size_t>(max_label) + 1);
-  const Dims& d = labels.dims;
-  for (std::size_t z = 0; z < d.nz; ++z)
-    for (std::size_t y = 0; y < d.ny; ++y) {
-      const bool edge = z == 0 || y == 0 || z + 1 == d.nz || y + 1 == d.ny;
-      const std::uint32_t* row = &labels.data[d.index(0, y, z)];
-      for (std::size_t x = 0; x < d.nx; ++x) {
-        if (row[x] == 0) continue;
-        Sums& s = sums[row[x]];
-        const double px = static_cast<double>(x), py = static_cast<double>(y), pz = static_cast<double>(z);
-        ++s.n;
-        s.s[0] += px, s.s[1] += py, s.s[2] += pz;
-        s.s[3] += px * px, s.s[4] += px * py, s.s[5] += px * pz;
-        s.s[6] += py * py, s.s[7] += py * pz, s.s[8] += pz * pz;
-        s.border = s.border || edge || x == 0 || x + 1 == d.nx;
-      }
-    }
   std::vector<PhantomGrain> grains(max_label);
-  for (std::uint32_t l = 1; l <= max_label; ++l) {
-    const Sums& s = sums[l];
-    PhantomGrain& g = grains[l - 1];
-    g.label = l;
-    g.voxels = s.n;
-    g.touches_border = s.border;
-    if (s.n == 0) continue;
-    const double n = static_cast<double>(s.n);
-    g.equivalent_diameter_vox = std::cbrt(6.0 * n / std::numbers::pi);
-    const Eigen::Vector3d mean(s.s[0] / n, s.s[1] / n, s.s[2] / n);
-    Eigen::Matrix3d c;
-    c << s.s[3], s.s[4], s.s[5], s.s[4], s.s[6], s.s[7], s.s[5], s.s[7], s.s[8];
-    c = c / n - mean * mean.transpose();
-    const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(c, Eigen::EigenvaluesOnly).eigenvalues();
-    const double a = std::sqrt(std::max(5.0 * e[2], 0.0)), b = std::sqrt(std::max(5.0 * e[1], 0.0));
-    const double cc = std::sqrt(std::max(5.0 * e[0], 0.0));
-    g.b_over_a = a > 0 ? b / a : 0.0;
-    g.c_over_b = b > 0 ? cc / b : 0.0;
+  for (std::uint32_t l = 1; l <= max_label; ++l) grains[l - 1].label = l;
+  // A volume without a voxel size is measured in voxels (a copy; phantoms have one).
+  LabelVolume unit_voxels;
+  const LabelVolume* source = &labels;
+  if (!(labels.voxel_size > 0.0)) {
+    unit_voxels = labels;
+    unit_voxels.voxel_size = 1.0;
+    source = &unit_voxels;
+  }
+  const double voxel = source->voxel_size;
+  for (const GrainMeasure& m : measure_grains(*source)) {
+    PhantomGrain& g = grains[m.label - 1];
+    g.voxels = m.voxels;
+    g.equivalent_diameter_vox = m.equivalent_diameter / voxel;
+    g.b_over_a = m.b_over_a;
+    g.c_over_b = m.c_over_b;
+    g.touches_border = m.touches_border;
   }
   return grains;
 }
