@@ -12,8 +12,10 @@ namespace regolith {
 struct SimulationParams {
   double time_step = 1.0e-6;             // s
   Vec3 gravity = Vec3(0.0, 0.0, -9.81);  // m/s^2
-  std::string contact_model = "linear";  // a name in kernels/contact_models.hpp
-  ContactParams contact{};               // Table 3 of the paper by default
+  /// A name in kernels/contact_models.hpp, or "auto": the model with exactly the
+  /// optional terms whose parameters are non-zero (rolling friction, cohesion).
+  std::string contact_model = "auto";
+  ContactParams contact{};  // Table 3 of the paper by default
   /// Verlet skin, m. 0 picks 0.2 x the smallest element radius.
   double skin = 0.0;
   /// Initial overlaps deeper than this fraction of the smaller radius are refused.

@@ -195,7 +195,7 @@ RunScenario load_run_scenario(const std::filesystem::path& file, const std::vect
   ContactParams& c = s.params.contact;
   const auto contact = root.at_path("contact");
   if (auto* n = contact["model"].node()) s.params.contact_model = text(ctx, *n, "contact.model");
-  if (!find_contact_model(s.params.contact_model))
+  if (s.params.contact_model != "auto" && !find_contact_model(s.params.contact_model))
     ctx.fail("contact.model", "unknown model '" + s.params.contact_model + "'");
   if (auto* n = contact["kn"].node()) c.kn = positive(ctx, *n, "contact.kn");
   auto non_negative = [&](const char* key, double& out) {

@@ -109,12 +109,21 @@ void Simulation::validate() const {
           "contact.friction must be >= 0 (got " + num(c.friction) + ")");
   require(p.skin >= 0.0 && std::isfinite(p.skin), "skin must be >= 0 m (got " + num(p.skin) + ")");
   require(model_ != nullptr, "contact.model: unknown model '" + p.contact_model + "'");
+  require(std::isfinite(c.rolling_friction) && c.rolling_friction >= 0.0,
+          "contact.rolling_friction must be >= 0 (got " + num(c.rolling_friction) + ")");
+  require(std::isfinite(c.cohesion) && c.cohesion >= 0.0,
+          "contact.cohesion must be >= 0 J/m^2 (got " + num(c.cohesion) + ")");
+  require(c.rolling_friction == 0.0 || model_->uses_rolling_friction,
+          "contact.rolling_friction is set but contact.model '" + p.contact_model + "' has no rolling resistance");
+  require(c.cohesion == 0.0 || model_->uses_cohesion,
+          "contact.cohesion is set but contact.model '" + p.contact_model + "' has no cohesion");
   require(!clumps_.position.empty(), "the system has no clumps");
 }
 
 void Simulation::initialize() {
   require(!initialized_, "initialize: already initialized");
-  model_ = find_contact_model(params_.contact_model);
+  model_ =
+      params_.contact_model == "auto" ? &contact_model_for(params_.contact) : find_contact_model(params_.contact_model);
   validate();
 
   std::vector<ClumpTemplate> used;
@@ -254,6 +263,72 @@ void Simulation::step(std::size_t count) {
     half_kick(exec_, clumps_, params_.gravity, 0.5 * dt);
     ++steps_;
   }
+}
+
+DynamicState Simulation::dynamic_state() const {
+  require(initialized_, "dynamic_state: call initialize() first");
+  DynamicState out{time_,
+                   steps_,
+                   rebuilds_,
+                   clumps_.position,
+                   clumps_.velocity,
+                   clumps_.angular_velocity,
+                   clumps_.force,
+                   clumps_.torque,
+                   clumps_.orientation,
+                   clumps_.fixed,
+                   clumps_.image,
+                   elements_.position,
+                   elements_.force,
+                   elements_.torque,
+                   position_at_rebuild_,
+                   contacts_,
+                   wall_force_,
+                   wall_torque_,
+                   wall_history_,
+                   wall_active_,
+                   {}};
+  for (const Wall& w : walls_) out.wall_remove_at.push_back(w.remove_at);
+  return out;
+}
+
+void Simulation::restore_dynamic_state(DynamicState s) {
+  require(initialized_, "restore_dynamic_state: call initialize() first");
+  const std::size_t nc = clumps_.size();
+  const std::size_t ne = elements_.size();
+  const std::size_t nw = walls_.size() * ne;
+  const bool fits = s.clump_position.size() == nc && s.clump_velocity.size() == nc &&
+                    s.clump_angular_velocity.size() == nc && s.clump_force.size() == nc &&
+                    s.clump_torque.size() == nc && s.clump_orientation.size() == nc && s.clump_fixed.size() == nc &&
+                    s.clump_image.size() == nc && s.element_position.size() == ne && s.element_force.size() == ne &&
+                    s.element_torque.size() == ne && s.position_at_rebuild.size() == ne && s.wall_force.size() == nw &&
+                    s.wall_torque.size() == nw && s.wall_history.size() == nw &&
+                    s.wall_active.size() == walls_.size() && s.wall_remove_at.size() == walls_.size() &&
+                    s.contacts.row_start.size() == ne + 1;
+  require(fits, "restore_dynamic_state: the state has " + std::to_string(s.clump_position.size()) + " clumps and " +
+                    std::to_string(s.element_position.size()) + " elements; this system has " + std::to_string(nc) +
+                    " and " + std::to_string(ne));
+  time_ = s.time;
+  steps_ = s.steps;
+  rebuilds_ = s.rebuilds;
+  clumps_.position = std::move(s.clump_position);
+  clumps_.velocity = std::move(s.clump_velocity);
+  clumps_.angular_velocity = std::move(s.clump_angular_velocity);
+  clumps_.force = std::move(s.clump_force);
+  clumps_.torque = std::move(s.clump_torque);
+  clumps_.orientation = std::move(s.clump_orientation);
+  clumps_.fixed = std::move(s.clump_fixed);
+  clumps_.image = std::move(s.clump_image);
+  elements_.position = std::move(s.element_position);
+  elements_.force = std::move(s.element_force);
+  elements_.torque = std::move(s.element_torque);
+  position_at_rebuild_ = std::move(s.position_at_rebuild);
+  contacts_ = std::move(s.contacts);
+  wall_force_ = std::move(s.wall_force);
+  wall_torque_ = std::move(s.wall_torque);
+  wall_history_ = std::move(s.wall_history);
+  wall_active_ = std::move(s.wall_active);
+  for (std::size_t w = 0; w < walls_.size(); ++w) walls_[w].remove_at = s.wall_remove_at[w];
 }
 
 double Simulation::translational_kinetic_energy(ClumpId c) const {

@@ -38,6 +38,26 @@ struct ClumpInit {
   bool fixed = false;
 };
 
+/// Everything that changes while a simulation runs, exactly as the engine holds
+/// it: restoring it into a simulation built from the same set-up continues the
+/// run bitwise identically (engine/checkpoint.hpp writes it to a file).
+struct DynamicState {
+  double time = 0.0;
+  std::uint64_t steps = 0;
+  std::uint64_t rebuilds = 0;
+  std::vector<Vec3> clump_position, clump_velocity, clump_angular_velocity, clump_force, clump_torque;
+  std::vector<Quat> clump_orientation;
+  std::vector<std::uint8_t> clump_fixed;
+  std::vector<Image> clump_image;
+  std::vector<Vec3> element_position, element_force, element_torque;
+  std::vector<Vec3> position_at_rebuild;
+  ContactStore contacts;
+  std::vector<Vec3> wall_force, wall_torque;
+  std::vector<ContactHistory> wall_history;
+  std::vector<std::uint8_t> wall_active;
+  std::vector<double> wall_remove_at;
+};
+
 class Simulation {
  public:
   explicit Simulation(SimulationParams params = {});
@@ -58,6 +78,11 @@ class Simulation {
   /// Fixes or frees a clump (a fixed clump keeps zero velocity).
   void set_fixed(ClumpId clump, bool fixed);
   void remove_wall_at(std::size_t wall, double time) { walls_.at(wall).remove_at = time; }
+
+  // --- checkpoints (after initialize) ---
+  DynamicState dynamic_state() const;
+  /// Throws SetupError if the state does not fit this system (other sizes).
+  void restore_dynamic_state(DynamicState state);
 
   // --- reading state ---
   const SimulationParams& params() const { return params_; }

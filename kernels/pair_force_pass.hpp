@@ -32,13 +32,15 @@ void pair_force_pass(const Executor& exec, const BodyView& body, const typename 
         continue;
       }
       const double dist = std::sqrt(dist2);
-      const ContactGeometry g{d / dist, touch - dist};
+      const ContactGeometry g{d / dist, touch - dist, ri * rj / touch};
       // Contact point halfway through the overlap.
       const double arm_i = ri - 0.5 * g.overlap;
       const double arm_j = rj - 0.5 * g.overlap;
       const Vec3 vi = body.point_velocity(i, body.element_arm(i) + arm_i * g.normal);
       const Vec3 vj = body.point_velocity(j, body.element_arm(j) - arm_j * g.normal);
-      const ContactForce f = model(g, PairKinematics{vj - vi}, params, dt, contacts.history[p]);
+      const Vec3 wi = body.clump_angular_velocity[body.element_owner[i]];
+      const Vec3 wj = body.clump_angular_velocity[body.element_owner[j]];
+      const ContactForce f = model(g, PairKinematics{vj - vi, wj - wi}, params, dt, contacts.history[p]);
       const Vec3 n_cross_f = g.normal.cross(f.force_on_i);
       contacts.force_on_first[p] = f.force_on_i;
       contacts.torque_on_first[p] = arm_i * n_cross_f + f.couple_on_i;

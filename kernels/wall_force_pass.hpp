@@ -32,9 +32,11 @@ void wall_force_pass(const Executor& exec, const BodyView& body, const Wall& wal
         out.torque[e].setZero();
         continue;
       }
+      g.effective_radius = r;
       const double arm = r - 0.5 * g.overlap;
       const Vec3 v = body.point_velocity(id, body.element_arm(id) + arm * g.normal);
-      const ContactForce f = model(g, PairKinematics{-v}, params, dt, out.history[e]);
+      const ContactForce f =
+          model(g, PairKinematics{-v, -body.clump_angular_velocity[body.element_owner[e]]}, params, dt, out.history[e]);
       out.force[e] = f.force_on_i;
       out.torque[e] = arm * g.normal.cross(f.force_on_i) + f.couple_on_i;
     }
