@@ -8,3 +8,7 @@ add_executable(regolith_segmentation_validation segmentation_validation.cpp)
 target_link_libraries(regolith_segmentation_validation PRIVATE regolith_preprocessing regolith_warnings)
 add_test(NAME segmentation_validation COMMAND regolith_segmentation_validation)
 set_tests_properties(segmentation_validation PROPERTIES LABELS validation TIMEOUT 1200)
+
+# regolith's side of bench/compare-peers.sh (issue 7's cases B1/B2 against LIGGGHTS).
+add_executable(regolith_peers peers_main.cpp columns.cpp beds.cpp)
+target_link_libraries(regolith_peers PRIVATE regolith_engine regolith_warnings)

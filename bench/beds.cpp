@@ -20,8 +20,8 @@ constexpr std::size_t kBlockSpheres = 3000;
 constexpr std::size_t kBlockClumps = 300;
 constexpr double kSettleTime = 0.06;  // s
 
-// A ten-sphere grain roughly the shape of the paper's mean FJS-1 grain
-// (b/a 0.72, c/b 0.69): two rows of five spheres inside an ellipsoid.
+}  // namespace
+
 ClumpTemplate ten_sphere_clump(double scale) {
   const double a = 0.075e-3 * scale, b = 0.72 * a, c = 0.69 * b;
   std::vector<Vec3> centres;
@@ -37,6 +37,8 @@ ClumpTemplate ten_sphere_clump(double scale) {
   return ClumpTemplate::from_spheres(centres, radii, kDensity, 12);
 }
 
+namespace {
+
 Simulation new_bed(int threads, double width) {
   SimulationParams p;  // Table 3 in SI
   p.threads = threads;
@@ -47,17 +49,6 @@ Simulation new_bed(int threads, double width) {
   sim.set_warning_handler([](const std::string&) {});
   return sim;
 }
-
-struct BlockClump {
-  TemplateId shape;
-  Vec3 position;
-  Quat orientation;
-};
-
-struct Block {
-  std::vector<ClumpTemplate> templates;
-  std::vector<BlockClump> clumps;
-};
 
 Block random_block(BedKind kind) {
   Random rng(kind == BedKind::spheres ? 11 : 12);
@@ -77,7 +68,9 @@ Block random_block(BedKind kind) {
   return b;
 }
 
-void save(const std::filesystem::path& file, const Block& b, const Simulation& sim) {
+}  // namespace
+
+void save_block(const std::filesystem::path& file, const Block& b, const Simulation& sim) {
   write_file_atomically(file, [&](std::ostream& out) {
     out.precision(17);
     out << b.templates.size() << "\n";
@@ -96,7 +89,7 @@ void save(const std::filesystem::path& file, const Block& b, const Simulation& s
   });
 }
 
-bool load(const std::filesystem::path& file, Block& b) {
+bool load_block(const std::filesystem::path& file, Block& b) {
   std::ifstream in(file);
   if (!in) return false;
   std::size_t nt = 0;
@@ -126,10 +119,12 @@ bool load(const std::filesystem::path& file, Block& b) {
   return static_cast<bool>(in) && b.clumps.size() == nc && nc > 0;
 }
 
+namespace {
+
 Block settled_block(BedKind kind, const std::filesystem::path& cache) {
   const auto file = cache / (kind == BedKind::spheres ? "bed-spheres-v1.txt" : "bed-clumps10-v1.txt");
   Block b;
-  if (load(file, b)) return b;
+  if (load_block(file, b)) return b;
   b = random_block(kind);
   std::fprintf(stderr, "settling the %s block (%zu clumps) once; cached in %s\n",
                kind == BedKind::spheres ? "sphere" : "clump", b.clumps.size(), file.string().c_str());
@@ -140,9 +135,9 @@ Block settled_block(BedKind kind, const std::filesystem::path& cache) {
   const auto steps = static_cast<std::size_t>(kSettleTime / sim.params().time_step);
   while (sim.steps_done() < steps) sim.step(1000);
   std::fprintf(stderr, "settled: kinetic energy %.3g J after %.3f s\n", sim.kinetic_energy(), sim.time());
-  save(file, b, sim);
+  save_block(file, b, sim);
   Block loaded;
-  load(file, loaded);
+  load_block(file, loaded);
   return loaded;
 }
 

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 namespace regolith::bench {
 
@@ -20,6 +21,26 @@ struct BedSpec {
   std::size_t tiles = 1;  // copies of the settled block along x
   int threads = 1;
 };
+
+/// A ten-sphere grain roughly the shape of the paper's mean FJS-1 grain
+/// (b/a 0.72, c/b 0.69): two rows of five spheres inside an ellipsoid; scale 1
+/// is 0.15 mm long.
+ClumpTemplate ten_sphere_clump(double scale);
+
+/// A specimen as stored in bench-cache/: templates and clump placements.
+struct BlockClump {
+  TemplateId shape;
+  Vec3 position;
+  Quat orientation;
+};
+struct Block {
+  std::vector<ClumpTemplate> templates;
+  std::vector<BlockClump> clumps;
+};
+/// Writes the templates and the current clump placements of `sim` (wrapped into its periodic box).
+void save_block(const std::filesystem::path& file, const Block& b, const Simulation& sim);
+/// False if the file is missing or incomplete.
+bool load_block(const std::filesystem::path& file, Block& b);
 
 /// Elements in one block of each kind.
 std::size_t block_elements(BedKind kind);

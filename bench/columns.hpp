@@ -1,0 +1,47 @@
+// The peer-comparison cases of issue 7 (docs/benchmarks.md):
+//  B1: a settled column of spheres, diameters uniform in 0.06-0.10 mm, density
+//      2700 kg/m^3, Table 3 contact law, dt 1e-6 s, gravity 9.81 m/s^2, floor
+//      z = 0, back wall x = 0, gate x = W, periodic in y with depth 0.4 mm,
+//      width:height about 1:1.3. Timed settled (gate in place) and flowing
+//      (gate removed at the start of the timed run).
+//  B2: the same with ten-sphere clumps in random orientations.
+// 3,000 and 30,000 elements are settled here (once, cached in bench-cache/);
+// 300,000 is the settled 30,000-element column tiled ten times along the
+// periodic y axis (depth 4 mm), so it is settled too.
+#pragma once
+
+#include "bench/beds.hpp"
+
+#include <cstddef>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+namespace regolith::bench {
+
+enum class Phase { settled, flowing };
+
+struct ColumnSpec {
+  BedKind kind = BedKind::spheres;
+  std::size_t elements = 30000;  // 3,000, 30,000 or 300,000
+  Phase phase = Phase::settled;
+  int threads = 1;
+};
+
+struct Column {
+  std::unique_ptr<Simulation> sim;
+  double width = 0.0;  // gate position x = W, m
+  double depth = 0.0;  // y period, m
+};
+
+/// The settled specimen (settling and caching it first if needed), ready to step.
+Column make_column(const ColumnSpec& spec, const std::filesystem::path& cache = "bench-cache");
+
+/// Writes the column as a LIGGGHTS `atom_style granular` data file (spheres
+/// only: id type diameter density x y z); returns the number of atoms.
+std::size_t write_liggghts_data(const Column& column, const std::filesystem::path& file);
+
+BedKind parse_kind(const std::string& name);
+Phase parse_phase(const std::string& name);
+
+}  // namespace regolith::bench

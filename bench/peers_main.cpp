@@ -1,0 +1,131 @@
+// regolith's side of bench/compare-peers.sh: the peer cases of issue 7 (see
+// bench/columns.hpp), timed the way the LIGGGHTS side is (the stepping loop
+// only, not the set-up), with one JSON line per command on stdout.
+//
+//   regolith_peers specimen --kind spheres --elements 30000 [--liggghts FILE]
+//   regolith_peers run --kind spheres --elements 30000 --phase settled --steps 10000 --threads 1
+//   regolith_peers restitution [--speed 0.01]
+#include "bench/columns.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <map>
+#include <stdexcept>
+#include <string>
+
+namespace regolith::bench {
+namespace {
+
+using Options = std::map<std::string, std::string>;
+
+Options parse(int argc, char** argv) {
+  Options o;
+  for (int k = 2; k < argc; ++k) {
+    const std::string key = argv[k];
+    if (key.rfind("--", 0) != 0 || k + 1 >= argc) throw std::invalid_argument("expected --key value, got " + key);
+    o[key.substr(2)] = argv[++k];
+  }
+  return o;
+}
+
+std::string get(const Options& o, const std::string& key, const std::string& fallback) {
+  const auto it = o.find(key);
+  return it == o.end() ? fallback : it->second;
+}
+
+ColumnSpec spec_of(const Options& o) {
+  ColumnSpec s;
+  s.kind = parse_kind(get(o, "kind", "spheres"));
+  s.elements = std::stoul(get(o, "elements", "30000"));
+  s.phase = parse_phase(get(o, "phase", "settled"));
+  s.threads = std::stoi(get(o, "threads", "1"));
+  return s;
+}
+
+double contacts_per_element(const Simulation& sim) {
+  return 2.0 * static_cast<double>(sim.touching_pairs()) / static_cast<double>(sim.elements().size());
+}
+
+int specimen(const Options& o) {
+  ColumnSpec s = spec_of(o);
+  s.threads = 0;
+  const Column col = make_column(s);
+  const std::string data = get(o, "liggghts", "");
+  if (!data.empty()) write_liggghts_data(col, data);
+  double zmax = 0.0;
+  for (const Vec3& x : col.sim->elements().position) zmax = std::max(zmax, x.z());
+  std::printf(
+      "{\"kind\": \"%s\", \"elements\": %zu, \"clumps\": %zu, \"width\": %.17g, \"depth\": %.17g, \"height\": %.6g, "
+      "\"contacts_per_element\": %.4f, \"skin\": %.6g}\n",
+      get(o, "kind", "spheres").c_str(), col.sim->elements().size(), col.sim->clumps().size(), col.width, col.depth,
+      zmax, contacts_per_element(*col.sim), col.sim->skin());
+  return 0;
+}
+
+int run(const Options& o) {
+  const ColumnSpec s = spec_of(o);
+  const std::size_t steps = std::stoul(get(o, "steps", "10000"));
+  const Column col = make_column(s);
+  Simulation& sim = *col.sim;
+  const std::uint64_t rebuilds0 = sim.rebuilds();
+  const auto t0 = std::chrono::steady_clock::now();
+  sim.step(steps);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double element_steps = static_cast<double>(sim.elements().size()) * static_cast<double>(steps);
+  std::printf(
+      "{\"engine\": \"regolith\", \"kind\": \"%s\", \"phase\": \"%s\", \"elements\": %zu, \"threads\": %d, "
+      "\"steps\": %zu, \"wall_s\": %.6g, \"element_steps_per_s\": %.6g, \"contacts_per_element\": %.4f, "
+      "\"candidate_pairs\": %zu, \"rebuilds\": %llu, \"kinetic_energy\": %.6g}\n",
+      get(o, "kind", "spheres").c_str(), get(o, "phase", "settled").c_str(), sim.elements().size(), s.threads, steps,
+      wall, element_steps / wall, contacts_per_element(sim), sim.contacts().size(),
+      static_cast<unsigned long long>(sim.rebuilds() - rebuilds0), sim.kinetic_energy());
+  return 0;
+}
+
+// Two equal spheres (d = 0.08 mm, 2700 kg/m^3) meet head-on at +-speed, no
+// gravity; e = -(relative velocity after) / (before). The linear dashpot's
+// analytical value is exp(-pi zeta / sqrt(1 - zeta^2)), zeta = cn / (2 sqrt(kn m*)).
+int restitution(const Options& o) {
+  const double speed = std::stod(get(o, "speed", "0.01"));
+  const double r = 0.04e-3;
+  SimulationParams p;
+  p.gravity = Vec3::Zero();
+  p.threads = 1;
+  Simulation sim(p);
+  sim.set_warning_handler([](const std::string&) {});
+  const TemplateId t = sim.add_template(ClumpTemplate::sphere(r, 2700.0));
+  const double gap = 0.01 * r;
+  sim.add_clump(t, ClumpInit{Vec3(-r - gap / 2, 0, 0), Quat::Identity(), Vec3(speed, 0, 0)});
+  sim.add_clump(t, ClumpInit{Vec3(r + gap / 2, 0, 0), Quat::Identity(), Vec3(-speed, 0, 0)});
+  sim.initialize();
+  const std::size_t steps = static_cast<std::size_t>(std::stoul(get(o, "steps", "200")));
+  sim.step(steps);
+  const double after = sim.clumps().velocity[1].x() - sim.clumps().velocity[0].x();
+  const double m = sim.clumps().mass[0];
+  const double meff = 0.5 * m;
+  const double zeta = p.contact.cn / (2.0 * std::sqrt(p.contact.kn * meff));
+  const double analytical = std::exp(-3.141592653589793 * zeta / std::sqrt(1.0 - zeta * zeta));
+  std::printf("{\"engine\": \"regolith\", \"restitution\": %.6f, \"analytical\": %.6f, \"mass\": %.9g}\n",
+              after / (2.0 * speed), analytical, m);
+  return 0;
+}
+
+}  // namespace
+}  // namespace regolith::bench
+
+int main(int argc, char** argv) {
+  using namespace regolith::bench;
+  try {
+    const std::string cmd = argc > 1 ? argv[1] : "";
+    const Options o = parse(argc, argv);
+    if (cmd == "specimen") return specimen(o);
+    if (cmd == "run") return run(o);
+    if (cmd == "restitution") return restitution(o);
+    std::fprintf(stderr, "usage: regolith_peers specimen|run|restitution [--key value ...]\n");
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "regolith_peers: %s\n", e.what());
+    return 1;
+  }
+}
