@@ -1,6 +1,8 @@
 // The regolith tool's subcommands; each returns the process exit status.
 #pragma once
 
+#include "engine/collapse_scenario.hpp"
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -11,6 +13,10 @@ struct CommonOptions {
   int threads = 0;
   bool quiet = false;
 };
+
+/// A collapse scenario from a file and/or preset ("paper" when neither is given) and overrides.
+CollapseScenario resolve_collapse_scenario(const std::filesystem::path& file, std::string preset,
+                                           const std::vector<std::string>& overrides);
 
 int run_command(const std::filesystem::path& scenario, const std::vector<std::string>& overrides,
                 const CommonOptions& common);
@@ -25,5 +31,31 @@ struct DemoOptions {
 };
 
 int demo_command(const DemoOptions& demo, const CommonOptions& common);
+
+struct CollapseOptions {
+  std::filesystem::path scenario;  // empty: none
+  std::string preset;              // empty with no scenario: "paper"
+  std::vector<std::string> overrides;
+  std::filesystem::path out = "collapse-out";
+  std::filesystem::path json;
+  double checkpoint_every = 0.0;
+  std::filesystem::path resume;
+  bool no_plot = false;
+};
+
+int collapse_command(const CollapseOptions& options, const CommonOptions& common);
+
+struct SweepOptions {
+  std::filesystem::path scenario;
+  std::string preset;
+  std::vector<std::string> overrides;
+  std::vector<std::string> vary;  // "key=v1,v2,..."
+  std::filesystem::path out = "sweep-out";
+  int jobs = 0;                   // concurrent runs; 0: one per core
+  double checkpoint_every = 0.0;  // per run, so an interrupted point resumes
+  bool no_plot = false;
+};
+
+int sweep_command(const SweepOptions& options, const CommonOptions& common);
 
 }  // namespace regolith

@@ -18,10 +18,11 @@ int phantom_command(const PhantomCommandOptions& o) {
   std::size_t necked = 0, border = 0;
   for (const auto& g : p.grains) necked += g.necked, border += g.touches_border;
   if (!o.quiet)
-    std::printf("regolith phantom: %zu x %zu x %zu voxels of %.3g m, %zu grains (%zu necked, %zu cut by the border)\n"
-                "  wrote %s%s%s in %.2f s\n",
-                o.spec.dims.nx, o.spec.dims.ny, o.spec.dims.nz, o.spec.voxel_size, p.grains.size(), necked, border,
-                o.out.string().c_str(), o.truth.empty() ? "" : " and ", o.truth.string().c_str(), wall);
+    std::printf(
+        "regolith phantom: %zu x %zu x %zu voxels of %.3g m, %zu grains (%zu necked, %zu cut by the border)\n"
+        "  wrote %s%s%s in %.2f s\n",
+        o.spec.dims.nx, o.spec.dims.ny, o.spec.dims.nz, o.spec.voxel_size, p.grains.size(), necked, border,
+        o.out.string().c_str(), o.truth.empty() ? "" : " and ", o.truth.string().c_str(), wall);
   return 0;
 }
 

@@ -40,8 +40,9 @@ void run_plot_script(const std::string& script, const std::filesystem::path& dir
 void write_segmentation_plots(const std::filesystem::path& dir, const prep::SegmentResult& r) {
   nlohmann::json j;
   const auto& h = r.histogram;
-  j["histogram"] = {{"min_level", h.min_level},
-                    {"counts", std::vector<std::uint64_t>(h.counts.begin() + h.min_level, h.counts.begin() + h.max_level + 1)}};
+  j["histogram"] = {
+      {"min_level", h.min_level},
+      {"counts", std::vector<std::uint64_t>(h.counts.begin() + h.min_level, h.counts.begin() + h.max_level + 1)}};
   j["threshold"] = {{"valley", r.threshold.valley.threshold}, {"otsu", r.threshold.otsu}, {"used", r.threshold.used}};
   j["curve"] = {{"diameter_m", r.population.curve.diameter},
                 {"passing_mass", r.population.curve.passing_mass},

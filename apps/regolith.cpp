@@ -1,4 +1,4 @@
-// The regolith command-line tool: `regolith demo` and `regolith run`.
+// The regolith command-line tool: demo, run, collapse, sweep, phantom, segment, clump.
 #include "apps/clump_command.hpp"
 #include "apps/commands.hpp"
 #include "apps/phantom_command.hpp"
@@ -125,10 +125,44 @@ int main(int argc, char** argv) {
   cl_cmd->add_option("--threads", cl.threads, "worker threads (default: all cores)");
   cl_cmd->add_flag("--quiet", cl.quiet, "print nothing on success");
 
+  regolith::CollapseOptions col;
+  auto* col_cmd =
+      app.add_subcommand("collapse", "the paper's collapse test: settle a column, remove the gate, measure the slope");
+  col_cmd->add_option("SCENARIO", col.scenario, "scenario file (.toml); keys in docs/collapse.md")
+      ->check(CLI::ExistingFile);
+  col_cmd->add_option("--preset", col.preset, "start from a built-in preset: paper (default without SCENARIO), lunar");
+  col_cmd->add_option("--set", col.overrides, "override a key: --set contact.friction_deg=20 (repeatable)");
+  col_cmd->add_option("--out", col.out, "output directory")->capture_default_str();
+  col_cmd->add_option("--json", col.json, "also write RESULT.json here");
+  col_cmd
+      ->add_option("--checkpoint-every", col.checkpoint_every, "write OUT/checkpoint.bin every T s of simulated time")
+      ->check(CLI::NonNegativeNumber);
+  col_cmd->add_option("--resume", col.resume, "continue the killed run in this directory")
+      ->check(CLI::ExistingDirectory);
+  col_cmd->add_flag("--no-plot", col.no_plot, "skip heap.png (no python3 needed)");
+  col_cmd->add_option("--threads", common.threads, "worker threads (default: all cores)");
+  col_cmd->add_flag("--quiet", common.quiet, "no progress lines");
+
+  regolith::SweepOptions sw;
+  auto* sw_cmd = app.add_subcommand("sweep", "the collapse test over a grid of key values, resumable");
+  sw_cmd->add_option("SCENARIO", sw.scenario, "scenario file (.toml)")->check(CLI::ExistingFile);
+  sw_cmd->add_option("--preset", sw.preset, "built-in preset (default without SCENARIO: paper)");
+  sw_cmd->add_option("--set", sw.overrides, "override a key for every point (repeatable)");
+  sw_cmd->add_option("--vary", sw.vary, "key=v1,v2,... (repeatable: the grid is the product)")->required();
+  sw_cmd->add_option("--out", sw.out, "output directory")->capture_default_str();
+  sw_cmd->add_option("--jobs", sw.jobs, "runs at a time (default: one per core)")->check(CLI::NonNegativeNumber);
+  sw_cmd->add_option("--checkpoint-every", sw.checkpoint_every, "checkpoint each run every T s simulated")
+      ->check(CLI::NonNegativeNumber);
+  sw_cmd->add_flag("--no-plot", sw.no_plot, "skip the plots");
+  sw_cmd->add_option("--threads", common.threads, "worker threads in all (default: all cores)");
+  sw_cmd->add_flag("--quiet", common.quiet, "print nothing but errors");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*demo_cmd) return regolith::demo_command(demo, common);
     if (*run_cmd) return regolith::run_command(scenario, overrides, common);
+    if (*col_cmd) return regolith::collapse_command(col, common);
+    if (*sw_cmd) return regolith::sweep_command(sw, common);
     if (*ph_cmd) {
       const regolith::ThreadLimit limit(common.threads);
       ph.spec.dims = {phantom_size, phantom_size, phantom_size};

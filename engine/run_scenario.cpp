@@ -2,7 +2,7 @@
 
 #include "engine/particle_csv.hpp"
 
-#include <toml++/toml.h>
+#include "engine/scenario_keys.hpp"
 
 #include <cmath>
 #include <map>
@@ -13,18 +13,12 @@
 namespace regolith {
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-
-struct Context {
-  std::string file;
-  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
-    throw ScenarioError(file + ": " + key + ": " + what);
-  }
-};
+using Context = KeyContext;
+const auto& number = key_number;
+const auto& positive = key_positive;
+const auto& vec3 = key_vec3;
+const auto& text = key_text;
+std::string num(double v) { return format_number(v); }
 
 // Keys allowed in each table; "boundary" entries are checked per type below.
 const std::map<std::string, std::set<std::string>>& allowed_keys() {
@@ -48,84 +42,6 @@ struct BoundaryType {
   bool bounded;
 };
 constexpr BoundaryType kBoundaryTypes[] = {{"plane", false}, {"plate", true}};
-
-void check_keys(const Context& ctx, const toml::table& table, const std::string& prefix,
-                const std::set<std::string>& allowed) {
-  for (auto&& [k, v] : table) {
-    const std::string key(k.str());
-    if (!allowed.count(key)) {
-      std::string list;
-      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
-      ctx.fail(prefix + key, "unknown key (allowed here: " + list + ")");
-    }
-  }
-}
-
-double number(const Context& ctx, const toml::node& node, const std::string& key) {
-  if (auto v = node.value<double>()) {
-    if (!std::isfinite(*v)) ctx.fail(key, "must be a finite number");
-    return *v;
-  }
-  ctx.fail(key, "must be a number");
-}
-
-double positive(const Context& ctx, const toml::node& node, const std::string& key) {
-  const double v = number(ctx, node, key);
-  if (!(v > 0.0)) ctx.fail(key, "must be > 0 (got " + num(v) + ")");
-  return v;
-}
-
-Vec3 vec3(const Context& ctx, const toml::node& node, const std::string& key) {
-  const toml::array* a = node.as_array();
-  if (!a || a->size() != 3) ctx.fail(key, "must be an array of 3 numbers");
-  return {number(ctx, *a->get(0), key), number(ctx, *a->get(1), key), number(ctx, *a->get(2), key)};
-}
-
-std::string text(const Context& ctx, const toml::node& node, const std::string& key) {
-  if (auto v = node.value<std::string>()) return *v;
-  ctx.fail(key, "must be a string");
-}
-
-// Sets the value at a dotted path, creating tables as needed.
-void apply_override(const Context& ctx, toml::table& root, const std::string& assignment) {
-  const auto eq = assignment.find('=');
-  if (eq == std::string::npos || eq == 0) ctx.fail(assignment, "an override must look like key=value");
-  const std::string key = assignment.substr(0, eq);
-  const std::string raw = assignment.substr(eq + 1);
-  toml::table parsed;
-  try {
-    parsed = toml::parse("v = " + raw);
-  } catch (const toml::parse_error&) {
-    parsed = toml::table{{"v", raw}};  // a bare word: take it as a string
-  }
-  std::vector<std::string> parts;
-  for (std::size_t b = 0; b <= key.size();) {
-    const std::size_t e = std::min(key.find('.', b), key.size());
-    parts.push_back(key.substr(b, e - b));
-    b = e + 1;
-  }
-  toml::node* here = &root;
-  for (std::size_t k = 0; k + 1 < parts.size(); ++k) {
-    if (auto* t = here->as_table()) {
-      if (!t->contains(parts[k])) t->insert(parts[k], toml::table{});
-      here = t->get(parts[k]);
-    } else if (auto* a = here->as_array()) {
-      std::size_t index = 0;
-      try {
-        index = std::stoul(parts[k]);
-      } catch (...) {
-        ctx.fail(key, "'" + parts[k] + "' must be an index into the array");
-      }
-      if (index >= a->size()) ctx.fail(key, "index " + parts[k] + " is past the end of the array");
-      here = a->get(index);
-    } else {
-      ctx.fail(key, "'" + parts[k] + "' is not a table");
-    }
-  }
-  auto* target = here->as_table();
-  if (!target) ctx.fail(key, "cannot set a key inside a non-table");
-  target->insert_or_assign(parts.back(), *parsed.get("v"));
-}
 
 Wall parse_boundary(const Context& ctx, const toml::table& t, std::size_t index) {
   const std::string prefix = "boundary." + std::to_string(index) + ".";
@@ -161,13 +77,7 @@ Wall parse_boundary(const Context& ctx, const toml::table& t, std::size_t index)
 
 RunScenario load_run_scenario(const std::filesystem::path& file, const std::vector<std::string>& overrides) {
   const Context ctx{file.string()};
-  toml::table root;
-  try {
-    root = toml::parse_file(file.string());
-  } catch (const toml::parse_error& e) {
-    throw ScenarioError(file.string() + ":" + std::to_string(e.source().begin.line) + ": " +
-                        std::string(e.description()));
-  }
+  toml::table root = parse_scenario_file(file);
   for (const auto& o : overrides) apply_override(Context{"--set"}, root, o);
 
   for (const auto& [table, keys] : allowed_keys()) {

@@ -6,6 +6,7 @@
 #pragma once
 
 #include "engine/parameters.hpp"
+#include "engine/scenario_error.hpp"
 #include "engine/simulation.hpp"
 #include "kernels/wall.hpp"
 
@@ -15,10 +16,6 @@
 #include <vector>
 
 namespace regolith {
-
-struct ScenarioError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct PeriodicSpan {
   int axis = 0;

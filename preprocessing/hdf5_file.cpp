@@ -16,6 +16,11 @@ static_assert(std::is_same_v<hid_t, std::int64_t>, "hdf5_file.hpp stores hid_t a
 
 namespace regolith::prep {
 
+std::mutex& hdf5_mutex() {
+  static std::mutex m;
+  return m;
+}
+
 namespace fs = std::filesystem;
 
 namespace {

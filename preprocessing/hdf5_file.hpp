@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <mutex>
 #include <optional>
 #include <span>
 #include <string>
@@ -34,6 +35,10 @@ struct Hdf5Storage {
   int deflate_level = 0;           // 0: contiguous and uncompressed; 1..9: chunked, shuffle + deflate
   std::vector<std::size_t> chunk;  // chunk shape when compressed; empty: automatic (about 1 MiB)
 };
+
+/// Serial HDF5 is not thread-safe: code that may touch HDF5 files from several
+/// threads at once (a sweep's concurrent runs) holds this lock around each file.
+std::mutex& hdf5_mutex();
 
 class Hdf5File {
  public:

@@ -1,0 +1,143 @@
+#include "engine/checkpoint.hpp"
+
+#include "engine/atomic_file.hpp"
+
+#include <cstring>
+#include <fstream>
+#include <stdexcept>
+// Eigen vectors and quaternions are plain arrays of doubles (ints for Image) in
+// memory; they are written as bytes.
+
+namespace regolith {
+namespace {
+
+constexpr char kMagic[8] = {'R', 'G', 'L', 'C', 'K', 'P', 'T', '1'};
+constexpr std::uint32_t kByteOrderMark = 0x01020304u;
+
+struct Writer {
+  std::ostream& out;
+  template <class T>
+  void raw(const T& v) {
+    out.write(reinterpret_cast<const char*>(&v), sizeof(T));
+  }
+  template <class T>
+  void vec(const std::vector<T>& v) {
+    raw<std::uint64_t>(v.size());
+    if (!v.empty())
+      out.write(reinterpret_cast<const char*>(v.data()), static_cast<std::streamsize>(sizeof(T) * v.size()));
+  }
+  void str(const std::string& s) {
+    raw<std::uint64_t>(s.size());
+    out.write(s.data(), static_cast<std::streamsize>(s.size()));
+  }
+};
+
+struct Reader {
+  std::istream& in;
+  const std::string& file;
+  [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(file + ": checkpoint: " + what); }
+  template <class T>
+  T raw() {
+    T v{};
+    if (!in.read(reinterpret_cast<char*>(&v), sizeof(T))) fail("truncated");
+    return v;
+  }
+  template <class T>
+  void vec(std::vector<T>& v) {
+    const auto n = raw<std::uint64_t>();
+    if (n > (std::uint64_t(1) << 34) / sizeof(T)) fail("implausible array length");
+    v.resize(n);
+    if (n && !in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(sizeof(T) * n)))
+      fail("truncated");
+  }
+  std::string str() {
+    const auto n = raw<std::uint64_t>();
+    if (n > (std::uint64_t(1) << 30)) fail("implausible text length");
+    std::string s(n, '\0');
+    if (n && !in.read(s.data(), static_cast<std::streamsize>(n))) fail("truncated");
+    return s;
+  }
+};
+
+// One list of every array of the state, so writing and reading cannot drift apart.
+template <class Io, class State>
+void each_array(Io& io, State& s) {
+  io.vec(s.clump_position);
+  io.vec(s.clump_velocity);
+  io.vec(s.clump_angular_velocity);
+  io.vec(s.clump_force);
+  io.vec(s.clump_torque);
+  io.vec(s.clump_orientation);
+  io.vec(s.clump_fixed);
+  io.vec(s.clump_image);
+  io.vec(s.element_position);
+  io.vec(s.element_force);
+  io.vec(s.element_torque);
+  io.vec(s.position_at_rebuild);
+  io.vec(s.contacts.first);
+  io.vec(s.contacts.second);
+  io.vec(s.contacts.image_offset);
+  io.vec(s.contacts.image_key);
+  io.vec(s.contacts.history);
+  io.vec(s.contacts.row_start);
+  io.vec(s.contacts.column_start);
+  io.vec(s.contacts.column_pairs);
+  io.vec(s.contacts.force_on_first);
+  io.vec(s.contacts.torque_on_first);
+  io.vec(s.contacts.torque_on_second);
+  io.vec(s.wall_force);
+  io.vec(s.wall_torque);
+  io.vec(s.wall_history);
+  io.vec(s.wall_active);
+  io.vec(s.wall_remove_at);
+}
+
+}  // namespace
+
+void write_checkpoint(const std::filesystem::path& file, const Checkpoint& c) {
+  write_file_atomically(file, [&](std::ostream& out) {
+    Writer w{out};
+    out.write(kMagic, sizeof kMagic);
+    w.raw(kByteOrderMark);
+    w.raw<std::uint32_t>(sizeof(Vec3));
+    w.raw<std::uint32_t>(sizeof(ContactHistory));
+    w.str(c.text);
+    w.raw<std::uint64_t>(c.numbers.size());
+    for (const auto& [k, v] : c.numbers) {
+      w.str(k);
+      w.raw(v);
+    }
+    w.raw(c.state.time);
+    w.raw(c.state.steps);
+    w.raw(c.state.rebuilds);
+    each_array(w, c.state);
+  });
+}
+
+Checkpoint read_checkpoint(const std::filesystem::path& file) {
+  const std::string name = file.string();
+  std::ifstream in(file, std::ios::binary);
+  Reader r{in, name};
+  if (!in) r.fail("cannot open");
+  char magic[sizeof kMagic];
+  if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
+    r.fail("not a regolith checkpoint (version 1)");
+  if (r.raw<std::uint32_t>() != kByteOrderMark) r.fail("written on a machine of another byte order");
+  if (r.raw<std::uint32_t>() != sizeof(Vec3) || r.raw<std::uint32_t>() != sizeof(ContactHistory))
+    r.fail("written by a build with another data layout");
+  Checkpoint c;
+  c.text = r.str();
+  const auto n = r.raw<std::uint64_t>();
+  for (std::uint64_t k = 0; k < n; ++k) {
+    std::string key = r.str();
+    c.numbers[key] = r.raw<double>();
+  }
+  c.state.time = r.raw<double>();
+  c.state.steps = r.raw<std::uint64_t>();
+  c.state.rebuilds = r.raw<std::uint64_t>();
+  each_array(r, c.state);
+  if (in.peek() != std::char_traits<char>::eof()) r.fail("trailing bytes");
+  return c;
+}
+
+}  // namespace regolith
