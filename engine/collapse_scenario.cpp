@@ -32,13 +32,15 @@ kinetic_energy = 1.0e-6
 min_time = 0.2
 )";
 
-// The paper's set-up at the Moon's gravity.
-constexpr const char* kLunarPreset = R"(gravity = 1.62
-)";
-
 const std::map<std::string, std::string>& presets() {
-  static const std::map<std::string, std::string> p{{"paper", kPaperPreset},
-                                                    {"lunar", std::string(kPaperPreset) + kLunarPreset}};
+  static const std::map<std::string, std::string> p = [] {
+    std::map<std::string, std::string> m{{"paper", kPaperPreset}};
+    // The paper's set-up at the Moon's gravity.
+    std::string lunar = kPaperPreset;
+    lunar.replace(lunar.find("gravity = 9.81"), 14, "gravity = 1.62");
+    m["lunar"] = lunar;
+    return m;
+  }();
   return p;
 }
 

@@ -45,7 +45,7 @@ SlopeMeasure measure_slope(const HeapProfile& p, double d) {
   m.x_top = p.x_centre(top);
   m.z_top = p.surface[top];
   m.x_toe = p.x_centre(toe);
-  m.z_toe = p.base[toe];
+  m.z_toe = p.surface[toe];
   constexpr double kDeg = 180.0 / std::numbers::pi;
   m.angle_rule_deg = toe > top ? std::atan2(m.z_top - m.z_toe, m.x_toe - m.x_top) * kDeg : 0.0;
 

@@ -28,7 +28,8 @@ struct SlopeMeasure {
   double angle_rule_deg = 0.0;      // atan((z_top - z_toe) / (x_toe - x_top)), the paper's rule
   double angle_fit_deg = 0.0;       // -atan(slope of the least-squares line through the slope's bins)
   double x_top = 0.0, z_top = 0.0;  // crest: last bin within one grain diameter of the highest surface
-  double x_toe = 0.0, z_toe = 0.0;  // toe: first bin past the crest whose surface is within one diameter of its base
+  double x_toe = 0.0, z_toe = 0.0;  // toe: first bin past the crest whose surface is within one diameter of its base;
+                                    // z_toe is the surface there, so the two ends sit alike on the staircase
   double fit_slope = 0.0, fit_intercept = 0.0;  // z = intercept + slope x over the slope's bins
   std::size_t fit_points = 0;
 };

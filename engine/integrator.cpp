@@ -1,38 +1,12 @@
 #include "engine/integrator.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace regolith {
 
-namespace {
-
-// A sphere (or any body with equal principal moments): R I R^T = I 1, so the
-// world-frame angular velocity needs no rotation to and from the body frame.
-bool isotropic(const Vec3& inertia) { return inertia.x() == inertia.z(); }
-
-}  // namespace
-
 void half_kick(const Executor& exec, ClumpStore& clumps, const Vec3& gravity, double h) {
-  exec.for_each(clumps.size(), 1024, [&](std::size_t c) {
-    if (clumps.fixed[c]) return;
-    clumps.velocity[c] += (clumps.force[c] / clumps.mass[c] + gravity) * h;
-    const Vec3& inertia = clumps.inertia[c];
-    if (isotropic(inertia)) {
-      clumps.angular_velocity[c] += clumps.torque[c] * (h / inertia.x());
-      return;
-    }
-    const Mat3 r = clumps.orientation[c].toRotationMatrix();
-    const Vec3 body_l = inertia.cwiseProduct(r.transpose() * clumps.angular_velocity[c]);
-    const Vec3 l = r * body_l + clumps.torque[c] * h;
-    clumps.angular_velocity[c] = r * (r.transpose() * l).cwiseQuotient(inertia);
-  });
-}
-
-Quat cayley_step(const Quat& orientation, const Vec3& body_omega, double dt) {
-  // The rotation by 2 atan(|w| dt / 2) about w: its quaternion is (1, w dt / 2)
-  // normalised, no trigonometry needed.
-  const Vec3 v = 0.5 * dt * body_omega;
-  return (orientation * Quat(1.0, v.x(), v.y(), v.z())).normalized();
+  exec.for_each(clumps.size(), 1024, [&](std::size_t c) { half_kick_clump(clumps, c, gravity, h); });
 }
 
 void rotate_free(Quat& orientation, Vec3& body_l, const Vec3& inertia, double dt) {
@@ -56,20 +30,7 @@ void rotate_free(Quat& orientation, Vec3& body_l, const Vec3& inertia, double dt
 }
 
 void drift(const Executor& exec, ClumpStore& clumps, double dt) {
-  exec.for_each(clumps.size(), 1024, [&](std::size_t c) {
-    if (clumps.fixed[c]) return;
-    clumps.position[c] += clumps.velocity[c] * dt;
-    const Vec3& inertia = clumps.inertia[c];
-    if (isotropic(inertia)) {  // free rotation at constant angular velocity
-      const Vec3 body_omega = clumps.orientation[c].conjugate() * clumps.angular_velocity[c];
-      clumps.orientation[c] = cayley_step(clumps.orientation[c], body_omega, dt);
-      return;
-    }
-    const Mat3 r0 = clumps.orientation[c].toRotationMatrix();
-    Vec3 body_l = inertia.cwiseProduct(r0.transpose() * clumps.angular_velocity[c]);
-    rotate_free(clumps.orientation[c], body_l, inertia, dt);
-    clumps.angular_velocity[c] = clumps.orientation[c].toRotationMatrix() * body_l.cwiseQuotient(inertia);
-  });
+  exec.for_each(clumps.size(), 1024, [&](std::size_t c) { drift_clump(clumps, c, dt); });
 }
 
 void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore& elements) {
@@ -79,6 +40,18 @@ void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore
     for (ElementId e = first; e < first + clumps.element_count[c]; ++e)
       elements.position[e] = clumps.position[c] + r * elements.body_offset[e];
   });
+}
+
+double kick_drift_place(const Executor& exec, ClumpStore& clumps, ElementStore& elements, const Vec3& gravity, double h,
+                        double dt, std::span<const Vec3> reference) {
+  return exec.chunked_reduce(
+      clumps.size(), 0.0,
+      [&](std::size_t c) {
+        half_kick_clump(clumps, c, gravity, h);
+        drift_clump(clumps, c, dt);
+        return place_clump_elements(clumps, c, elements, reference);
+      },
+      [](double a, double b) { return std::max(a, b); }, 1024);
 }
 
 }  // namespace regolith

@@ -11,7 +11,75 @@
 #include "engine/element_store.hpp"
 #include "engine/parallel.hpp"
 
+#include <span>
+
 namespace regolith {
+
+/// A sphere (or any body with equal principal moments): R I R^T = I 1, so the
+/// world-frame angular velocity needs no rotation to and from the body frame.
+inline bool isotropic(const Vec3& inertia) { return inertia.x() == inertia.z(); }
+
+/// The body rotated by the Cayley map of body_omega * dt (the rotation the
+/// midpoint rule implies: angle 2 atan(|w| dt / 2) about w).
+inline Quat cayley_step(const Quat& orientation, const Vec3& body_omega, double dt) {
+  // The rotation by 2 atan(|w| dt / 2) about w: its quaternion is (1, w dt / 2)
+  // normalised, no trigonometry needed.
+  const Vec3 v = 0.5 * dt * body_omega;
+  return (orientation * Quat(1.0, v.x(), v.y(), v.z())).normalized();
+}
+
+/// Torque-free rotation over dt: updates q and the body-frame angular momentum.
+void rotate_free(Quat& orientation, Vec3& body_angular_momentum, const Vec3& inertia, double dt);
+
+/// One clump's half kick: v += (F/m + g) h, L += T h (nothing for a fixed clump).
+inline void half_kick_clump(ClumpStore& clumps, std::size_t c, const Vec3& gravity, double h) {
+  if (clumps.fixed[c]) return;
+  clumps.velocity[c] += (clumps.force[c] / clumps.mass[c] + gravity) * h;
+  const Vec3& inertia = clumps.inertia[c];
+  if (isotropic(inertia)) {
+    clumps.angular_velocity[c] += clumps.torque[c] * (h / inertia.x());
+    return;
+  }
+  const Mat3 r = clumps.orientation[c].toRotationMatrix();
+  const Vec3 body_l = inertia.cwiseProduct(r.transpose() * clumps.angular_velocity[c]);
+  const Vec3 l = r * body_l + clumps.torque[c] * h;
+  clumps.angular_velocity[c] = r * (r.transpose() * l).cwiseQuotient(inertia);
+}
+
+/// One clump's drift: x += v dt and the free rotation over dt (nothing for a fixed clump).
+inline void drift_clump(ClumpStore& clumps, std::size_t c, double dt) {
+  if (clumps.fixed[c]) return;
+  clumps.position[c] += clumps.velocity[c] * dt;
+  const Vec3& inertia = clumps.inertia[c];
+  if (isotropic(inertia)) {  // free rotation at constant angular velocity
+    const Vec3 body_omega = clumps.orientation[c].conjugate() * clumps.angular_velocity[c];
+    clumps.orientation[c] = cayley_step(clumps.orientation[c], body_omega, dt);
+    return;
+  }
+  const Mat3 r0 = clumps.orientation[c].toRotationMatrix();
+  Vec3 body_l = inertia.cwiseProduct(r0.transpose() * clumps.angular_velocity[c]);
+  rotate_free(clumps.orientation[c], body_l, inertia, dt);
+  clumps.angular_velocity[c] = clumps.orientation[c].toRotationMatrix() * body_l.cwiseQuotient(inertia);
+}
+
+/// One clump's element positions, x = X + R b; returns the largest squared
+/// distance of its elements from `reference` (the positions at the last rebuild).
+inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, ElementStore& elements,
+                                   std::span<const Vec3> reference) {
+  const ElementId first = clumps.first_element[c];
+  const ElementId end = first + clumps.element_count[c];
+  double moved = 0.0;
+  if (end == first + 1 && elements.body_offset[first].isZero()) {  // a sphere centred on its clump
+    elements.position[first] = clumps.position[c];
+    return (elements.position[first] - reference[first]).squaredNorm();
+  }
+  const Mat3 r = clumps.orientation[c].toRotationMatrix();
+  for (ElementId e = first; e < end; ++e) {
+    elements.position[e] = clumps.position[c] + r * elements.body_offset[e];
+    moved = std::max(moved, (elements.position[e] - reference[e]).squaredNorm());
+  }
+  return moved;
+}
 
 /// v += (F/m + g) h, L += T h, for every clump that is not fixed.
 void half_kick(const Executor& exec, ClumpStore& clumps, const Vec3& gravity, double h);
@@ -19,14 +87,13 @@ void half_kick(const Executor& exec, ClumpStore& clumps, const Vec3& gravity, do
 /// x += v dt and the free rotation over dt, for every clump that is not fixed.
 void drift(const Executor& exec, ClumpStore& clumps, double dt);
 
-/// The body rotated by the Cayley map of body_omega * dt (the rotation the
-/// midpoint rule implies: angle 2 atan(|w| dt / 2) about w).
-Quat cayley_step(const Quat& orientation, const Vec3& body_omega, double dt);
-
-/// Torque-free rotation over dt: updates q and the body-frame angular momentum.
-void rotate_free(Quat& orientation, Vec3& body_angular_momentum, const Vec3& inertia, double dt);
-
 /// Element positions from their clumps: x = X + R b.
 void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore& elements);
+
+/// The first half of a step fused in one pass over clumps: half kick by h, drift
+/// by dt, element placement. Returns the largest squared displacement of an
+/// element from `reference` (exact: a max does not depend on the order).
+double kick_drift_place(const Executor& exec, ClumpStore& clumps, ElementStore& elements, const Vec3& gravity, double h,
+                        double dt, std::span<const Vec3> reference);
 
 }  // namespace regolith

@@ -75,8 +75,7 @@ class Executor {
   /// reduced in index order, then the chunk results in chunk order. Bitwise
   /// identical for any thread count (floating-point sums included).
   template <class T, class Term, class Combine>
-  T chunked_reduce(std::size_t n, T identity, Term&& term, Combine&& combine) const {
-    constexpr std::size_t chunk = 4096;
+  T chunked_reduce(std::size_t n, T identity, Term&& term, Combine&& combine, std::size_t chunk = 4096) const {
     const std::size_t chunks = (n + chunk - 1) / chunk;
     std::vector<T> partial(chunks, identity);
     for_each(chunks, 1, [&](std::size_t c) {

@@ -219,14 +219,7 @@ void Simulation::rebuild_contacts() {
   ++rebuilds_;
 }
 
-double Simulation::max_displacement_squared() const {
-  return exec_.chunked_reduce(
-      elements_.size(), 0.0,
-      [&](std::size_t e) { return (elements_.position[e] - position_at_rebuild_[e]).squaredNorm(); },
-      [](double a, double b) { return std::max(a, b); });
-}
-
-void Simulation::compute_forces(double elapsed) {
+void Simulation::compute_contact_forces(double elapsed) {
   const BodyView body = body_view();
   const double dt = elapsed;
   model_->pair_pass(exec_, body, params_.contact, dt, contacts_);
@@ -243,6 +236,10 @@ void Simulation::compute_forces(double elapsed) {
                       WallSlots{std::span(wall_force_).subspan(at, n), std::span(wall_torque_).subspan(at, n),
                                 std::span(wall_history_).subspan(at, n)});
   }
+}
+
+void Simulation::compute_forces(double elapsed) {
+  compute_contact_forces(elapsed);
   reduce_to_elements(exec_, contacts_, WallForces{wall_force_, wall_torque_, wall_active_}, elements_.force,
                      elements_.torque);
   reduce_to_clumps(exec_, elements_.position, elements_.force, elements_.torque, clumps_.position,
@@ -253,14 +250,19 @@ void Simulation::step(std::size_t count) {
   require(initialized_, "step: call initialize() first");
   const double dt = params_.time_step;
   const double half_skin_sq = 0.25 * skin_ * skin_;
+  const Vec3 gravity = params_.gravity;
   for (std::size_t k = 0; k < count; ++k) {
-    half_kick(exec_, clumps_, params_.gravity, 0.5 * dt);
-    drift(exec_, clumps_, dt);
-    place_elements(exec_, clumps_, elements_);
+    // Half kick, drift and element placement in one pass over clumps; the same
+    // arithmetic per clump as the separate passes, so the same bits.
+    const double moved = kick_drift_place(exec_, clumps_, elements_, gravity, 0.5 * dt, dt, position_at_rebuild_);
     time_ = static_cast<double>(steps_ + 1) * dt;
-    if (max_displacement_squared() > half_skin_sq) rebuild_contacts();
-    compute_forces(dt);
-    half_kick(exec_, clumps_, params_.gravity, 0.5 * dt);
+    if (moved > half_skin_sq) rebuild_contacts();
+    compute_contact_forces(dt);
+    // Sums to elements and clumps, then the closing half kick, in one pass.
+    reduce_to_clumps_fused(exec_, contacts_, WallForces{wall_force_, wall_torque_, wall_active_}, elements_.position,
+                           clumps_.position, ClumpRanges{clumps_.first_element, clumps_.element_count}, elements_.force,
+                           elements_.torque, clumps_.force, clumps_.torque,
+                           [&](std::size_t c) { half_kick_clump(clumps_, c, gravity, 0.5 * dt); });
     ++steps_;
   }
 }

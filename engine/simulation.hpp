@@ -110,7 +110,8 @@ class Simulation {
   void rebuild_contacts();
   /// Forces at the current state; elapsed is the time since the previous evaluation (what contact springs integrate).
   void compute_forces(double elapsed);
-  double max_displacement_squared() const;
+  /// The pair and wall passes of compute_forces, without the sums to elements and clumps.
+  void compute_contact_forces(double elapsed);
   void check_initial_overlaps() const;
   BodyView body_view() const;
 

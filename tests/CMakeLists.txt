@@ -15,7 +15,9 @@ set(REGOLITH_TEST_TOPICS
     test_validation_errors
     test_neighbor_list
     test_clump_template
-    test_grain_library_templates)
+    test_grain_library_templates
+    test_heap_profile
+    test_collapse_scenario)
 
 foreach(topic IN LISTS REGOLITH_TEST_TOPICS)
   add_executable(${topic} ${topic}.cpp)

@@ -9,3 +9,9 @@ target_compile_definitions(test_cli PRIVATE REGOLITH_EXE="$<TARGET_FILE:regolith
                                             REGOLITH_EXAMPLES="${PROJECT_SOURCE_DIR}/docs/examples")
 add_dependencies(test_cli regolith)
 gtest_discover_tests(test_cli PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+add_executable(test_collapse_cli test_collapse_cli.cpp)
+target_link_libraries(test_collapse_cli PRIVATE GTest::gtest_main regolith_warnings)
+target_compile_definitions(test_collapse_cli PRIVATE REGOLITH_EXE="$<TARGET_FILE:regolith>")
+add_dependencies(test_collapse_cli regolith)
+gtest_discover_tests(test_collapse_cli PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

@@ -1,6 +1,8 @@
 // The regolith tool as a user runs it: the example scenario runs and writes its
 // final state; bad input exits nonzero with a message and writes nothing; the
 // demo runs on a small built-in column.
+#include "cli_support.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -10,41 +12,7 @@
 #include <sstream>
 #include <string>
 
-namespace fs = std::filesystem;
-
-namespace {
-
-struct Result {
-  int status;
-  std::string output;
-};
-
-Result run(const std::string& args) {
-  const fs::path log = fs::temp_directory_path() / ("regolith-cli-" + std::to_string(std::rand()) + ".log");
-  const std::string cmd = std::string(REGOLITH_EXE) + " " + args + " > " + log.string() + " 2>&1";
-  const int raw = std::system(cmd.c_str());
-  std::ifstream in(log);
-  std::stringstream text;
-  text << in.rdbuf();
-  fs::remove(log);
-  return {WIFEXITED(raw) ? WEXITSTATUS(raw) : -1, text.str()};
-}
-
-std::size_t lines(const fs::path& file) {
-  std::ifstream in(file);
-  std::size_t n = 0;
-  for (std::string line; std::getline(in, line);) ++n;
-  return n;
-}
-
-fs::path scratch(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("regolith-cli-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-}  // namespace
+using namespace regolith::test;
 
 TEST(Cli, ExampleScenarioRunsAndWritesTheFinalState) {
   const fs::path out = scratch("example") / "final.csv";
