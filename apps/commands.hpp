@@ -23,10 +23,9 @@ int run_command(const std::filesystem::path& scenario, const std::vector<std::st
 
 struct DemoOptions {
   std::filesystem::path out = "regolith-demo";
-  int spheres = 300;
-  int clumps = 80;
-  double settle_time = 0.03;  // s, gate removed here
-  double end_time = 0.10;     // s
+  std::size_t phantom_size = 160;   // voxels along each axis of the synthetic CT
+  std::size_t sphere_grains = 400;  // collapse with spheres
+  std::size_t clump_grains = 200;   // collapse with ten-sphere clumps
   unsigned seed = 1;
 };
 

@@ -19,14 +19,18 @@ int main(int argc, char** argv) {
   app.add_flag("--quiet", common.quiet, "no progress lines");
 
   regolith::DemoOptions demo;
-  auto* demo_cmd = app.add_subcommand("demo", "settle and collapse a small built-in column of spheres and clumps");
+  auto* demo_cmd = app.add_subcommand(
+      "demo", "the whole chain on built-in data: CT phantom, segmentation, clumps, collapse with spheres and clumps");
   demo_cmd->add_option("--out", demo.out, "output directory")->capture_default_str();
-  demo_cmd->add_option("--spheres", demo.spheres, "number of spheres")
+  demo_cmd->add_option("--phantom-size", demo.phantom_size, "voxels along each axis of the synthetic CT")
       ->capture_default_str()
-      ->check(CLI::PositiveNumber);
-  demo_cmd->add_option("--clumps", demo.clumps, "number of 2-3 sphere clumps")
+      ->check(CLI::Range(64, 512));
+  demo_cmd->add_option("--sphere-grains", demo.sphere_grains, "grains in the collapse with spheres")
       ->capture_default_str()
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(20, 100000));
+  demo_cmd->add_option("--clump-grains", demo.clump_grains, "grains in the collapse with ten-sphere clumps")
+      ->capture_default_str()
+      ->check(CLI::Range(20, 100000));
   demo_cmd->add_option("--seed", demo.seed, "random seed")->capture_default_str();
   demo_cmd->add_option("--threads", common.threads, "worker threads (default: all cores)");
   demo_cmd->add_flag("--quiet", common.quiet, "no progress lines");

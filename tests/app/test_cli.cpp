@@ -1,6 +1,6 @@
 // The regolith tool as a user runs it: the example scenario runs and writes its
 // final state; bad input exits nonzero with a message and writes nothing; the
-// demo runs on a small built-in column.
+// demo runs the whole chain on a small built-in phantom.
 #include "cli_support.hpp"
 
 #include <gtest/gtest.h>
@@ -43,13 +43,17 @@ TEST(Cli, BadInputExitsNonzeroNamingTheKeyAndWritesNothing) {
   EXPECT_NE(unstable.output.find("stability limit"), std::string::npos) << unstable.output;
 }
 
-TEST(Cli, DemoRunsAndReportsTheHeap) {
+TEST(Cli, DemoRunsTheWholeChainAndPrintsTheTable) {
   const fs::path dir = scratch("demo");
-  const auto r = run("demo --quiet --spheres 40 --clumps 10 --out " + dir.string());
+  const auto r = run("demo --quiet --phantom-size 96 --sphere-grains 60 --clump-grains 30 --out " + dir.string());
   ASSERT_EQ(r.status, 0) << r.output;
-  EXPECT_NE(r.output.find("gate removed"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("mean slope"), std::string::npos) << r.output;
-  EXPECT_EQ(lines(dir / "final_state.csv"), 1u + 40u + 10u * 2u + 5u);  // 40 spheres, 5 two- and 5 three-sphere clumps
+  EXPECT_NE(r.output.find("slope angle at rest"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("40.1 (FJS-1)"), std::string::npos) << r.output;
+  for (const char* f : {"GRAINS.h5", "LIBRARY_K1.h5", "LIBRARY_K10.h5", "collapse-spheres/RESULT.json",
+                        "collapse-clumps/RESULT.json", "collapse-clumps/heap.png", "collapse-clumps/snapshots.xdmf"})
+    EXPECT_TRUE(fs::exists(dir / f)) << f;
+  EXPECT_EQ(lines(dir / "collapse-spheres/final_state.csv"), 1u + 60u);
+  EXPECT_EQ(lines(dir / "collapse-clumps/final_state.csv"), 1u + 30u * 10u);
 }
 
 TEST(Cli, PhantomThenSegmentWritesGrainsLabelsReportAndPlots) {
