@@ -57,4 +57,21 @@ struct SweepOptions {
 
 int sweep_command(const SweepOptions& options, const CommonOptions& common);
 
+struct DiagnoseOptions {
+  std::filesystem::path measured;  // MEASURED.csv
+  std::filesystem::path scenario;
+  std::string preset;
+  std::vector<std::string> overrides;
+  std::vector<std::string> candidates{"rolling", "cohesion", "shape", "friction"};
+  std::vector<std::string> grids;  // "key=v1,v2,..." replaces a candidate's grid
+  int budget = 0;                  // most distinct runs; 0: no limit
+  int repeats = 2;                 // seeds per case and value
+  int jobs = 0;
+  std::filesystem::path out = "diagnose-out";
+  std::filesystem::path json;
+  bool no_plot = false;
+};
+
+int diagnose_command(const DiagnoseOptions& options, const CommonOptions& common);
+
 }  // namespace regolith

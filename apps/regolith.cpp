@@ -161,12 +161,36 @@ int main(int argc, char** argv) {
   sw_cmd->add_option("--threads", common.threads, "worker threads in all (default: all cores)");
   sw_cmd->add_flag("--quiet", common.quiet, "print nothing but errors");
 
+  regolith::DiagnoseOptions dg;
+  auto* dg_cmd = app.add_subcommand("diagnose", "what the model gets wrong against measured slope angles, and why");
+  dg_cmd->add_option("MEASURED", dg.measured, "CSV: case, condition keys, slope_angle_deg[, sigma_slope_angle_deg]")
+      ->required()
+      ->check(CLI::ExistingFile);
+  dg_cmd->add_option("SCENARIO", dg.scenario, "baseline scenario file (.toml)")->check(CLI::ExistingFile);
+  dg_cmd->add_option("--preset", dg.preset, "baseline preset (default without SCENARIO: paper)");
+  dg_cmd->add_option("--set", dg.overrides, "override a baseline key (repeatable)");
+  dg_cmd->add_option("--candidates", dg.candidates, "extensions to test: rolling, cohesion, shape, friction")
+      ->delimiter(',')
+      ->capture_default_str();
+  dg_cmd->add_option("--grid", dg.grids, "key=v1,v2,...: the values a candidate is run at (repeatable)");
+  dg_cmd->add_option("--budget", dg.budget, "refuse to start more than this many distinct runs (0: no limit)");
+  dg_cmd->add_option("--repeats", dg.repeats, "seeds per case and value (the scatter is measured from them)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 20));
+  dg_cmd->add_option("--jobs", dg.jobs, "runs at a time (default: one per core)");
+  dg_cmd->add_option("--out", dg.out, "output directory (runs are cached in OUT/runs)")->capture_default_str();
+  dg_cmd->add_option("--json", dg.json, "also write REPORT.json here");
+  dg_cmd->add_flag("--no-plot", dg.no_plot, "skip diagnosis.png");
+  dg_cmd->add_option("--threads", common.threads, "worker threads in all (default: all cores)");
+  dg_cmd->add_flag("--quiet", common.quiet, "print nothing but errors");
+
   CLI11_PARSE(app, argc, argv);
   try {
     if (*demo_cmd) return regolith::demo_command(demo, common);
     if (*run_cmd) return regolith::run_command(scenario, overrides, common);
     if (*col_cmd) return regolith::collapse_command(col, common);
     if (*sw_cmd) return regolith::sweep_command(sw, common);
+    if (*dg_cmd) return regolith::diagnose_command(dg, common);
     if (*ph_cmd) {
       const regolith::ThreadLimit limit(common.threads);
       ph.spec.dims = {phantom_size, phantom_size, phantom_size};

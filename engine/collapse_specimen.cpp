@@ -133,6 +133,19 @@ CollapseSpecimen build_collapse_specimen(const CollapseScenario& s, int threads)
   params.gravity = Vec3(0.0, 0.0, -s.gravity);
   if (s.restitution > 0.0)
     params.contact.cn = normal_damping_for_restitution(s.restitution, params.contact.kn, out.mean_mass);
+  if (params.skin == 0.0) {
+    // The engine's default skin follows the smallest element, which in a clump
+    // library can be a tenth of the typical one; rebuilding the contact list for
+    // it would dominate the run. A fifth of the mean element radius instead.
+    double radius_sum = 0.0;
+    std::size_t count = 0;
+    for (std::size_t k : out.library_index)
+      for (double r : shapes[k].radii) {
+        radius_sum += r;
+        ++count;
+      }
+    params.skin = 0.2 * radius_sum / static_cast<double>(count);
+  }
   auto sim = std::make_unique<Simulation>(params);
   std::vector<TemplateId> ids;
   for (auto& t : shapes) ids.push_back(sim->add_template(std::move(t)));

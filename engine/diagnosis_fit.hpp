@@ -1,0 +1,40 @@
+// The statistics of `regolith diagnose`, free of simulation: given measured
+// slope angles per case and simulated ones on a grid of one extension parameter,
+// fit the parameter by weighted least squares on an interpolated response,
+// give its 95 % interval from the chi-square profile (so a weak lever gets a
+// wide interval), and score the fit on held-out cases (leave-one-out), so a
+// flexible extension cannot win by overfitting.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+namespace regolith {
+
+struct CaseResponse {
+  double measured = 0.0;
+  double sigma = 0.0;            // total 1-sigma: measurement and simulation scatter in quadrature
+  std::vector<double> simulated;  // one per grid value (mean over repeats)
+};
+
+struct ParameterFit {
+  double value = 0.0;
+  double low = 0.0, high = 0.0;  // 95 % interval (clipped to the grid: a bound at the grid's end is open)
+  double chi2 = 0.0;             // at the fitted value
+  double rmse_in_sample = 0.0;
+  double rmse_held_out = 0.0;     // leave-one-out; equals in-sample when there is one case
+  std::vector<double> predicted;  // per case, at the fitted value
+  std::vector<double> held_out_predicted;
+};
+
+/// `grid` ascending; `log_scale` interpolates in log(parameter) (the grid's first
+/// value may be 0, interpolated linearly to the next); `discrete` fits only grid values.
+ParameterFit fit_parameter(const std::vector<double>& grid, const std::vector<CaseResponse>& cases, bool log_scale,
+                           bool discrete);
+
+/// The 0.95 quantile of chi-square with k degrees of freedom (Wilson-Hilferty).
+double chi2_quantile_95(std::size_t k);
+
+double rmse(const std::vector<double>& residuals);
+
+}  // namespace regolith
