@@ -23,7 +23,8 @@ int demo_command(const DemoOptions& demo, const CommonOptions& common) {
   std::printf("regolith demo: CT phantom -> segmentation -> clumps (K = 1, 10) -> collapse test (spheres, clumps)\n");
   std::printf("  output folder: %s\n\n", dir.string().c_str());
 
-  std::printf("1. synthetic micro-CT of FJS-1-like grains (%zu^3 voxels of 6 um, noise, no vessel)\n", demo.phantom_size);
+  std::printf("1. synthetic micro-CT of FJS-1-like grains (%zu^3 voxels of 6 um, noise, no vessel)\n",
+              demo.phantom_size);
   PhantomCommandOptions ph;
   ph.spec.voxel_size = 6.0e-6;
   ph.spec.dims = {demo.phantom_size, demo.phantom_size, demo.phantom_size};
@@ -81,12 +82,14 @@ int demo_command(const DemoOptions& demo, const CommonOptions& common) {
 
   const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("\nslope angle at rest (deg)       regolith rule   regolith fit   paper (3000 grains)   measured\n");
-  std::printf("  spheres, %4zu grains            %6.1f          %6.1f          28.3                 28.6 (glass beads)\n",
-              demo.sphere_grains, angle[0][0], angle[0][1]);
+  std::printf(
+      "  spheres, %4zu grains            %6.1f          %6.1f          28.3                 28.6 (glass beads)\n",
+      demo.sphere_grains, angle[0][0], angle[0][1]);
   std::printf("  clumps K=10, %4zu grains        %6.1f          %6.1f          39.8                 40.1 (FJS-1)\n",
               demo.clump_grains, angle[1][0], angle[1][1]);
-  std::printf("\nThe plain model, spheres or clumps, comes out flatter than the paper reports (docs/validation.md\n"
-              "says by how much and which set-up choices move it; `regolith diagnose` looks for the cause).\n");
+  std::printf(
+      "\nThe plain model, spheres or clumps, comes out flatter than the paper reports (docs/validation.md\n"
+      "says by how much and which set-up choices move it; `regolith diagnose` looks for the cause).\n");
   std::printf("collapse wall time: spheres %.0f s, clumps %.0f s; whole demo %.0f s\n", wall[0], wall[1], total);
   std::printf("\nlook at: %s/plots/*.png (segmentation), %s/collapse-*/heap.png (heaps),\n", dir.string().c_str(),
               dir.string().c_str());

@@ -37,12 +37,24 @@ struct Candidate {
 // The candidate extensions, one table; a new one is a row here.
 std::vector<Candidate> candidate_table() {
   return {
-      {"rolling", "contact.rolling_friction", {0.0, 0.05, 0.1, 0.2, 0.4}, false, false,
+      {"rolling",
+       "contact.rolling_friction",
+       {0.0, 0.05, 0.1, 0.2, 0.4},
+       false,
+       false,
        "rolling resistance between grains (elastic-plastic spring, Ai et al. 2011)"},
-      {"cohesion", "contact.cohesion", {0.0, 1e-5, 3e-5, 1e-4, 3e-4}, true, false,
+      {"cohesion",
+       "contact.cohesion",
+       {0.0, 1e-5, 3e-5, 1e-4, 3e-4},
+       true,
+       false,
        "cohesion (DMT pull-off 2 pi w R*, work of adhesion w in J/m^2)"},
       {"shape", "elements", {1, 2, 5, 10}, false, true, "grain shape: K-sphere clumps of the grain library"},
-      {"friction", "contact.friction_deg", {10.0, 20.0, 27.0, 35.0, 45.0}, false, false,
+      {"friction",
+       "contact.friction_deg",
+       {10.0, 20.0, 27.0, 35.0, 45.0},
+       false,
+       false,
        "recalibrated interparticle friction angle (deg)"},
   };
 }
@@ -81,8 +93,9 @@ std::vector<MeasuredCase> read_measured(const std::filesystem::path& file) {
   const int name_col = column("case"), angle_col = column("slope_angle_deg");
   if (name_col < 0) throw std::runtime_error(file.string() + ": no 'case' column");
   if (angle_col < 0) throw std::runtime_error(file.string() + ": no 'slope_angle_deg' column (required)");
-  const std::set<std::string> observables{"case", "slope_angle_deg", "sigma_slope_angle_deg", "initial_void_ratio",
-                                          "sigma_initial_void_ratio", "material", "note"};
+  const std::set<std::string> observables{
+      "case", "slope_angle_deg", "sigma_slope_angle_deg", "initial_void_ratio", "sigma_initial_void_ratio", "material",
+      "note"};
   std::vector<MeasuredCase> cases;
   for (int row = 2; std::getline(in, line); ++row) {
     if (line.empty() || line[0] == '#') continue;
@@ -240,8 +253,8 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
     std::printf("regolith diagnose: %zu cases, %zu candidates, %zu distinct runs (%d repeats), %d at a time\n",
                 cases.size(), candidates.size(), unique_dirs.size(), repeats, concurrent);
   std::size_t reused = 0;
-  const std::vector<nlohmann::json> results = run_all(jobs, cores, std::min<int>(concurrent, int(jobs.size())),
-                                                      common.quiet, reused);
+  const std::vector<nlohmann::json> results =
+      run_all(jobs, cores, std::min<int>(concurrent, int(jobs.size())), common.quiet, reused);
   auto angle_of = [&](std::size_t job) { return results[job]["slope_angle_fit_deg"].get<double>(); };
 
   // Baseline: mean per case over repeats, and the pooled seed-to-seed scatter.

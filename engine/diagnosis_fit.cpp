@@ -43,8 +43,8 @@ struct Best {
   std::vector<double> chi2_curve;
 };
 
-Best minimise(const std::vector<double>& grid, const std::vector<CaseResponse>& cases, const std::vector<double>& trials,
-              bool log_scale, std::size_t skip) {
+Best minimise(const std::vector<double>& grid, const std::vector<CaseResponse>& cases,
+              const std::vector<double>& trials, bool log_scale, std::size_t skip) {
   Best b{grid[0], std::numeric_limits<double>::infinity(), {}};
   for (double p : trials) {
     double chi2 = 0.0;
