@@ -8,6 +8,7 @@
 #include "bench/columns.hpp"
 
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <map>
@@ -43,6 +44,23 @@ ColumnSpec spec_of(const Options& o) {
   return s;
 }
 
+// FNV-1a over the bits of the clumps' dynamic state and the element forces: equal
+// hashes for 1 and 2 threads (or two versions of the engine) mean bitwise equal runs.
+std::uint64_t state_hash(const Simulation& sim) {
+  std::uint64_t h = 1469598103934665603ull;
+  auto mix = [&](const auto& v) {
+    const auto* bytes = reinterpret_cast<const unsigned char*>(v.data());
+    for (std::size_t k = 0; k < v.size() * sizeof(v[0]); ++k) h = (h ^ bytes[k]) * 1099511628211ull;
+  };
+  mix(sim.clumps().position);
+  mix(sim.clumps().velocity);
+  mix(sim.clumps().angular_velocity);
+  mix(sim.clumps().orientation);
+  mix(sim.elements().force);
+  mix(sim.elements().torque);
+  return h;
+}
+
 double contacts_per_element(const Simulation& sim) {
   return 2.0 * static_cast<double>(sim.touching_pairs()) / static_cast<double>(sim.elements().size());
 }
@@ -76,10 +94,11 @@ int run(const Options& o) {
   std::printf(
       "{\"engine\": \"regolith\", \"kind\": \"%s\", \"phase\": \"%s\", \"elements\": %zu, \"threads\": %d, "
       "\"steps\": %zu, \"wall_s\": %.6g, \"element_steps_per_s\": %.6g, \"contacts_per_element\": %.4f, "
-      "\"candidate_pairs\": %zu, \"rebuilds\": %llu, \"kinetic_energy\": %.6g}\n",
+      "\"candidate_pairs\": %zu, \"rebuilds\": %llu, \"kinetic_energy\": %.6g, \"state_hash\": \"%016llx\"}\n",
       get(o, "kind", "spheres").c_str(), get(o, "phase", "settled").c_str(), sim.elements().size(), s.threads, steps,
       wall, element_steps / wall, contacts_per_element(sim), sim.contacts().size(),
-      static_cast<unsigned long long>(sim.rebuilds() - rebuilds0), sim.kinetic_energy());
+      static_cast<unsigned long long>(sim.rebuilds() - rebuilds0), sim.kinetic_energy(),
+      static_cast<unsigned long long>(state_hash(sim)));
   return 0;
 }
 

@@ -8,11 +8,13 @@
 
 namespace regolith {
 
+/// Pairs [begin, end). Flattened: the contact model and Eigen's small vector
+/// operations are inlined into the loop (GCC otherwise keeps the model out of line).
 template <class Model>
-void pair_force_pass(const Executor& exec, const BodyView& body, const typename Model::Params& params, double dt,
-                     ContactStore& contacts) {
+[[gnu::flatten]] void pair_force_range(std::size_t begin, std::size_t end, const BodyView& body,
+                                       const typename Model::Params& params, double dt, ContactStore& contacts) {
   const Model model{};
-  exec.for_range(contacts.size(), 4096, [&](std::size_t begin, std::size_t end) {
+  {
     for (std::size_t p = begin; p < end; ++p) {
       const ElementId i = contacts.first[p];
       const ElementId j = contacts.second[p];
@@ -47,6 +49,14 @@ void pair_force_pass(const Executor& exec, const BodyView& body, const typename 
       // j feels -F at arm -arm_j*n: (-arm_j n) x (-F) = arm_j n x F.
       contacts.torque_on_second[p] = arm_j * n_cross_f - f.couple_on_i;
     }
+  }
+}
+
+template <class Model>
+void pair_force_pass(const Executor& exec, const BodyView& body, const typename Model::Params& params, double dt,
+                     ContactStore& contacts) {
+  exec.for_range(contacts.size(), 4096, [&](std::size_t begin, std::size_t end) {
+    pair_force_range<Model>(begin, end, body, params, dt, contacts);
   });
 }
 

@@ -5,28 +5,12 @@ namespace regolith {
 void reduce_to_elements(const Executor& exec, const ContactStore& contacts, const WallForces& walls,
                         std::span<Vec3> element_force, std::span<Vec3> element_torque) {
   const std::size_t n = element_force.size();
-  const std::size_t wall_count = walls.active.size();
+  std::vector<std::size_t> on;
+  for (std::size_t w = 0; w < walls.active.size(); ++w)
+    if (walls.active[w]) on.push_back(w);
   exec.for_range(n, 2048, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t e = begin; e < end; ++e) {
-      Vec3 f = Vec3::Zero();
-      Vec3 t = Vec3::Zero();
-      for (ContactId p = contacts.row_start[e]; p < contacts.row_start[e + 1]; ++p) {
-        f += contacts.force_on_first[p];
-        t += contacts.torque_on_first[p];
-      }
-      for (ContactId k = contacts.column_start[e]; k < contacts.column_start[e + 1]; ++k) {
-        const ContactId p = contacts.column_pairs[k];
-        f -= contacts.force_on_first[p];
-        t += contacts.torque_on_second[p];
-      }
-      for (std::size_t w = 0; w < wall_count; ++w) {
-        if (!walls.active[w]) continue;
-        f += walls.force[w * n + e];
-        t += walls.torque[w * n + e];
-      }
-      element_force[e] = f;
-      element_torque[e] = t;
-    }
+    for (std::size_t e = begin; e < end; ++e)
+      sum_element(contacts, walls, on, n, e, element_force[e], element_torque[e]);
   });
 }
 

@@ -7,8 +7,10 @@
 #include "engine/contact_store.hpp"
 #include "engine/parallel.hpp"
 
+#include <array>
 #include <cstdint>
 #include <span>
+#include <vector>
 
 namespace regolith {
 
@@ -17,6 +19,29 @@ struct WallForces {
   std::span<const Vec3> torque;
   std::span<const std::uint8_t> active;  // per wall
 };
+
+/// Force and torque on element e from its row, its column and the active walls,
+/// in that fixed order. `walls_on` lists the active walls; n is the element count.
+inline void sum_element(const ContactStore& contacts, const WallForces& walls, std::span<const std::size_t> walls_on,
+                        std::size_t n, std::size_t e, Vec3& force, Vec3& torque) {
+  Vec3 f = Vec3::Zero();
+  Vec3 t = Vec3::Zero();
+  for (ContactId p = contacts.row_start[e]; p < contacts.row_start[e + 1]; ++p) {
+    f += contacts.force_on_first[p];
+    t += contacts.torque_on_first[p];
+  }
+  for (ContactId k = contacts.column_start[e]; k < contacts.column_start[e + 1]; ++k) {
+    const ContactId p = contacts.column_pairs[k];
+    f -= contacts.force_on_first[p];
+    t += contacts.torque_on_second[p];
+  }
+  for (std::size_t w : walls_on) {
+    f += walls.force[w * n + e];
+    t += walls.torque[w * n + e];
+  }
+  force = f;
+  torque = t;
+}
 
 void reduce_to_elements(const Executor& exec, const ContactStore& contacts, const WallForces& walls,
                         std::span<Vec3> element_force, std::span<Vec3> element_torque);
@@ -29,5 +54,46 @@ struct ClumpRanges {
 void reduce_to_clumps(const Executor& exec, std::span<const Vec3> element_position, std::span<const Vec3> element_force,
                       std::span<const Vec3> element_torque, std::span<const Vec3> clump_position,
                       const ClumpRanges& ranges, std::span<Vec3> clump_force, std::span<Vec3> clump_torque);
+
+/// reduce_to_elements and reduce_to_clumps fused in one pass over clumps (the
+/// same sums in the same order, so bitwise the same results), then after(c) for
+/// each clump once its force and torque are known (e.g. the closing half kick).
+template <class After>
+void reduce_to_clumps_fused(const Executor& exec, const ContactStore& contacts, const WallForces& walls,
+                            std::span<const Vec3> element_position, std::span<const Vec3> clump_position,
+                            const ClumpRanges& ranges, std::span<Vec3> element_force, std::span<Vec3> element_torque,
+                            std::span<Vec3> clump_force, std::span<Vec3> clump_torque, After&& after) {
+  const std::size_t n = element_force.size();
+  // The active walls, without allocating for the usual few.
+  std::array<std::size_t, 16> few{};
+  std::vector<std::size_t> many;
+  std::size_t count = 0;
+  for (std::size_t w = 0; w < walls.active.size(); ++w)
+    if (walls.active[w]) {
+      if (count == few.size()) many.assign(few.begin(), few.end());
+      if (count < few.size())
+        few[count] = w;
+      else
+        many.push_back(w);
+      ++count;
+    }
+  const std::span<const std::size_t> on =
+      count <= few.size() ? std::span<const std::size_t>(few.data(), count) : std::span<const std::size_t>(many);
+  exec.for_range(clump_force.size(), 1024, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t c = begin; c < end; ++c) {
+      Vec3 f = Vec3::Zero();
+      Vec3 t = Vec3::Zero();
+      const ElementId first = ranges.first_element[c];
+      for (ElementId e = first; e < first + ranges.element_count[c]; ++e) {
+        sum_element(contacts, walls, on, n, e, element_force[e], element_torque[e]);
+        f += element_force[e];
+        t += (element_position[e] - clump_position[c]).cross(element_force[e]) + element_torque[e];
+      }
+      clump_force[c] = f;
+      clump_torque[c] = t;
+      after(c);
+    }
+  });
+}
 
 }  // namespace regolith
