@@ -24,8 +24,8 @@ int run_command(const std::filesystem::path& scenario, const std::vector<std::st
 struct DemoOptions {
   std::filesystem::path out = "regolith-demo";
   std::size_t phantom_size = 160;   // voxels along each axis of the synthetic CT
-  std::size_t sphere_grains = 400;  // collapse with spheres
-  std::size_t clump_grains = 200;   // collapse with ten-sphere clumps
+  std::size_t sphere_grains = 300;  // collapse with spheres
+  std::size_t clump_grains = 150;   // collapse with ten-sphere clumps
   unsigned seed = 1;
 };
 
