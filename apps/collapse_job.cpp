@@ -20,8 +20,8 @@ const char* phase_name(CollapsePhase p) {
 // expected length, steps/s, kinetic energy, time left in the phase.
 class CollapseProgress {
  public:
-  CollapseProgress(const CollapseScenario& s, std::string label, bool quiet)
-      : s_(s), label_(std::move(label)), quiet_(quiet) {}
+  CollapseProgress(const CollapseScenario& s, double time_step, std::string label, bool quiet)
+      : s_(s), dt_(time_step), label_(std::move(label)), quiet_(quiet) {}
   void operator()(const CollapseStatus& st) {
     if (quiet_) return;
     const auto now = Clock::now();
@@ -33,7 +33,7 @@ class CollapseProgress {
     // Settling ends by settle.max_time at the latest, the flow at rest.min_time at the earliest.
     const double phase_end = st.phase == CollapsePhase::settling ? s_.settle_max_time : s_.rest_min_time;
     const double phase_time = st.phase == CollapsePhase::settling ? st.time : st.since_gate;
-    const double left = std::max(0.0, (phase_end - phase_time) / s_.params.time_step / std::max(rate, 1.0));
+    const double left = std::max(0.0, (phase_end - phase_time) / dt_ / std::max(rate, 1.0));
     std::fprintf(
         stderr, "  [%s] %-8s t = %.4f s (%3.0f%% of %.2f s)  %7.0f steps/s  KE = %.3e J (%.1e of m g d)  ETA %4.0f s\n",
         label_.c_str(), phase_name(st.phase), st.time, 100.0 * std::min(1.0, phase_time / phase_end), phase_end, rate,
@@ -43,6 +43,7 @@ class CollapseProgress {
  private:
   using Clock = std::chrono::steady_clock;
   const CollapseScenario& s_;
+  double dt_;
   std::string label_;
   bool quiet_;
   Clock::time_point last_ = Clock::now();
@@ -110,13 +111,13 @@ nlohmann::json run_collapse_job(const CollapseJob& job) {
         "[%s] specimen %.3f x %.3f x %.3f mm (w x h x d), mean grain diameter %.1f um, floor %s, %d threads%s\n",
         job.label.c_str(), sp.width * 1e3, sp.height * 1e3, sp.depth * 1e3, sp.mean_diameter * 1e6,
         floor_kind_name(s.floor), Executor(job.threads).threads(), job.resume ? ", resumed" : "");
-    std::printf("[%s] time step %.3g s (stability limit %.3g s), cn %.3g kg/s\n", job.label.c_str(), s.params.time_step,
-                sim.stability().time_step, sim.params().contact.cn);
+    std::printf("[%s] time step %.3g s (stability limit %.3g s), cn %.3g kg/s\n", job.label.c_str(),
+                sim.params().time_step, sim.stability().time_step, sim.params().contact.cn);
   }
   CollapseOutputs outputs;
   outputs.dir = job.out;
   outputs.checkpoint_every = job.checkpoint_every;
-  CollapseProgress progress(s, job.label, job.quiet);
+  CollapseProgress progress(s, sim.params().time_step, job.label, job.quiet);
   outputs.progress = [&](const CollapseStatus& st) { progress(st); };
   const CollapseResult r = run.run(outputs);
 
@@ -155,6 +156,7 @@ nlohmann::json run_collapse_job(const CollapseJob& job) {
         {"library", sp.library_source},
         {"library_mean_surface_error", sp.library_mean_surface_error},
         {"effective_cn_kg_per_s", sim.params().contact.cn},
+        {"time_step_s", sim.params().time_step},
         {"contact_model", sim.params().contact_model}}},
       {"parameters", parameters_json(s)},
   };

@@ -54,7 +54,9 @@ int demo_command(const DemoOptions& demo, const CommonOptions& common) {
     if (int rc = clump_command(cl)) return rc;
   }
 
-  std::printf("\n4. collapse test on the fitted library (paper preset, Table 3 contact law)\n");
+  std::printf(
+      "\n4. collapse test on the fitted library (paper preset, Table 3 contact law; time step 1e-6 s\n"
+      "   unless the clumps' smallest spheres need less)\n");
   struct Case {
     const char* name;
     int elements;
@@ -69,7 +71,7 @@ int demo_command(const DemoOptions& demo, const CommonOptions& common) {
         {}, "paper",
         {"grains=" + std::to_string(cases[c].grains), "elements=" + std::to_string(cases[c].elements),
          "seed=" + std::to_string(demo.seed), "library=\"" + (dir / "LIBRARY_K10.h5").string() + "\"",
-         "output.snapshot_every=0.02"});
+         "output.snapshot_every=0.02", "time_step=0"});
     job.out = dir / (cases[c].elements == 1 ? "collapse-spheres" : "collapse-clumps");
     job.threads = common.threads;
     job.quiet = common.quiet;

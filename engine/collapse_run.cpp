@@ -138,7 +138,7 @@ CollapseResult CollapseRun::run(const CollapseOutputs& out) {
   auto wall = [&] {
     return book_.wall_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  const double dt = s.params.time_step;
+  const double dt = sim.params().time_step;
   const auto chunk = static_cast<std::size_t>(std::max(1.0, std::round(kCheckInterval / dt)));
   const std::filesystem::path checkpoint_file =
       out.checkpoint_file.empty() ? out.dir / "checkpoint.bin" : out.checkpoint_file;

@@ -140,7 +140,7 @@ CollapseScenario load_collapse_scenario(const std::filesystem::path& file, const
   if (auto* n = node("seed")) s.seed = static_cast<std::uint64_t>(key_integer(ctx, *n, "seed", 0));
   non_negative("gravity", s.gravity);
   positive("density", s.density);
-  positive("time_step", s.params.time_step);
+  non_negative("time_step", s.params.time_step);  // 0: automatic (collapse_specimen.cpp)
   positive("max_time", s.max_time);
 
   ContactParams& c = s.params.contact;

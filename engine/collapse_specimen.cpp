@@ -4,6 +4,7 @@
 #include "engine/random.hpp"
 #include "engine/random_placement.hpp"
 #include "engine/scenario_keys.hpp"
+#include "engine/stability.hpp"
 #include "preprocessing/default_library.hpp"
 #include "preprocessing/grain_library.hpp"
 #include "preprocessing/hdf5_file.hpp"
@@ -133,6 +134,18 @@ CollapseSpecimen build_collapse_specimen(const CollapseScenario& s, int threads)
   params.gravity = Vec3(0.0, 0.0, -s.gravity);
   if (s.restitution > 0.0)
     params.contact.cn = normal_damping_for_restitution(s.restitution, params.contact.kn, out.mean_mass);
+  if (params.time_step == 0.0) {
+    // "auto": the paper's 1e-6 s where it is stable, else just under half of the
+    // single-contact limit of the templates drawn (where the engine would warn).
+    std::vector<ClumpTemplate> used;
+    std::vector<std::uint8_t> seen(shapes.size(), 0);
+    for (std::size_t k : out.library_index)
+      if (!seen[k]) {
+        seen[k] = 1;
+        used.push_back(shapes[k]);
+      }
+    params.time_step = std::min(1.0e-6, 0.45 * time_step_limit(used, params.contact).time_step);
+  }
   if (params.skin == 0.0) {
     // The engine's default skin follows the smallest element, which in a clump
     // library can be a tenth of the typical one; rebuilding the contact list for

@@ -3,6 +3,7 @@
 #include "engine/integrator.hpp"
 #include "kernels/reduction.hpp"
 
+#include <array>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -219,10 +220,7 @@ void Simulation::rebuild_contacts() {
   ++rebuilds_;
 }
 
-void Simulation::compute_contact_forces(double elapsed) {
-  const BodyView body = body_view();
-  const double dt = elapsed;
-  model_->pair_pass(exec_, body, params_.contact, dt, contacts_);
+void Simulation::update_wall_activity() {
   const std::size_t n = elements_.size();
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const bool active = walls_[w].active(time_);
@@ -230,7 +228,17 @@ void Simulation::compute_contact_forces(double elapsed) {
       std::fill_n(wall_history_.begin() + static_cast<std::ptrdiff_t>(w * n), n, ContactHistory{});
     }
     wall_active_[w] = active ? 1 : 0;
-    if (!active) continue;
+  }
+}
+
+void Simulation::compute_contact_forces(double elapsed) {
+  const BodyView body = body_view();
+  const double dt = elapsed;
+  model_->pair_pass(exec_, body, params_.contact, dt, contacts_);
+  update_wall_activity();
+  const std::size_t n = elements_.size();
+  for (std::size_t w = 0; w < walls_.size(); ++w) {
+    if (!wall_active_[w]) continue;
     const std::size_t at = w * n;
     model_->wall_pass(exec_, body, walls_[w], params_.contact, dt,
                       WallSlots{std::span(wall_force_).subspan(at, n), std::span(wall_torque_).subspan(at, n),
@@ -246,6 +254,40 @@ void Simulation::compute_forces(double elapsed) {
                    ClumpRanges{clumps_.first_element, clumps_.element_count}, clumps_.force, clumps_.torque);
 }
 
+template <class Model>
+bool Simulation::finish_step(double dt) {
+  // Only for the model this simulation runs, and for up to 16 active walls.
+  if (model_->wall_pass != &wall_force_pass<Model>) return false;
+  std::array<std::size_t, 16> on{};
+  std::size_t count = 0;
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    if (wall_active_[w]) {
+      if (count == on.size()) return false;
+      on[count++] = w;
+    }
+  const BodyView body = body_view();
+  const Model model{};
+  const std::size_t n = elements_.size();
+  const Vec3 gravity = params_.gravity;
+  reduce_to_clumps_fused(
+      exec_, contacts_, WallForces{wall_force_, wall_torque_, wall_active_}, elements_.position, clumps_.position,
+      ClumpRanges{clumps_.first_element, clumps_.element_count}, elements_.force, elements_.torque, clumps_.force,
+      clumps_.torque, [&](std::size_t c) { half_kick_clump(clumps_, c, gravity, 0.5 * dt); },
+      [&](std::size_t e, Vec3& f, Vec3& t) {
+        // The wall pass in place: element e against each active wall, its slots
+        // written as wall_force_pass would, and added in wall order as
+        // reduce_to_elements would.
+        for (std::size_t k = 0; k < count; ++k) {
+          const std::size_t slot = on[k] * n + e;
+          wall_contact(model, body, walls_[on[k]], params_.contact, dt, e, wall_force_[slot], wall_torque_[slot],
+                       wall_history_[slot]);
+          f += wall_force_[slot];
+          t += wall_torque_[slot];
+        }
+      });
+  return true;
+}
+
 void Simulation::step(std::size_t count) {
   require(initialized_, "step: call initialize() first");
   const double dt = params_.time_step;
@@ -257,12 +299,28 @@ void Simulation::step(std::size_t count) {
     const double moved = kick_drift_place(exec_, clumps_, elements_, gravity, 0.5 * dt, dt, position_at_rebuild_);
     time_ = static_cast<double>(steps_ + 1) * dt;
     if (moved > half_skin_sq) rebuild_contacts();
-    compute_contact_forces(dt);
-    // Sums to elements and clumps, then the closing half kick, in one pass.
-    reduce_to_clumps_fused(exec_, contacts_, WallForces{wall_force_, wall_torque_, wall_active_}, elements_.position,
-                           clumps_.position, ClumpRanges{clumps_.first_element, clumps_.element_count}, elements_.force,
-                           elements_.torque, clumps_.force, clumps_.torque,
-                           [&](std::size_t c) { half_kick_clump(clumps_, c, gravity, 0.5 * dt); });
+    model_->pair_pass(exec_, body_view(), params_.contact, dt, contacts_);
+    update_wall_activity();
+    // Wall contacts, sums to elements and clumps and the closing half kick in
+    // one pass over clumps for the built-in models; otherwise the wall passes,
+    // then the sums and the kick.
+    const bool fused = finish_step<LinearSpringDashpot>(dt) || finish_step<LinearWithTerms<true, false>>(dt) ||
+                       finish_step<LinearWithTerms<false, true>>(dt) || finish_step<LinearWithTerms<true, true>>(dt);
+    if (!fused) {
+      const BodyView body = body_view();
+      const std::size_t n = elements_.size();
+      for (std::size_t w = 0; w < walls_.size(); ++w) {
+        if (!wall_active_[w]) continue;
+        const std::size_t at = w * n;
+        model_->wall_pass(exec_, body, walls_[w], params_.contact, dt,
+                          WallSlots{std::span(wall_force_).subspan(at, n), std::span(wall_torque_).subspan(at, n),
+                                    std::span(wall_history_).subspan(at, n)});
+      }
+      reduce_to_clumps_fused(exec_, contacts_, WallForces{wall_force_, wall_torque_, wall_active_}, elements_.position,
+                             clumps_.position, ClumpRanges{clumps_.first_element, clumps_.element_count},
+                             elements_.force, elements_.torque, clumps_.force, clumps_.torque,
+                             [&](std::size_t c) { half_kick_clump(clumps_, c, gravity, 0.5 * dt); });
+    }
     ++steps_;
   }
 }

@@ -112,6 +112,13 @@ class Simulation {
   void compute_forces(double elapsed);
   /// The pair and wall passes of compute_forces, without the sums to elements and clumps.
   void compute_contact_forces(double elapsed);
+  /// Marks walls active or removed at time_, releasing the history of a wall just removed.
+  void update_wall_activity();
+  /// The end of a step for contact model Model (false, doing nothing, if that is
+  /// not this simulation's model): wall contacts, sums to elements and clumps and
+  /// the closing half kick in one pass over clumps.
+  template <class Model>
+  bool finish_step(double dt);
   void check_initial_overlaps() const;
   BodyView body_view() const;
 
