@@ -63,7 +63,9 @@ struct MeasuredCase {
   std::string name;
   std::vector<std::pair<std::string, std::string>> conditions;  // scenario keys
   double angle = 0.0, sigma = 0.0;
-  double void_ratio = std::numeric_limits<double>::quiet_NaN();
+  double void_ratio = std::numeric_limits<double>::quiet_NaN();  // optional second observable
+  double void_sigma = 0.0;
+  bool has_void_ratio() const { return std::isfinite(void_ratio); }
 };
 
 std::vector<std::string> split_csv_line(const std::string& line) {
@@ -119,6 +121,7 @@ std::vector<MeasuredCase> read_measured(const std::filesystem::path& file) {
     c.angle = number(angle_col);
     if (int k = column("sigma_slope_angle_deg"); k >= 0 && !cells[k].empty()) c.sigma = number(k);
     if (int k = column("initial_void_ratio"); k >= 0 && !cells[k].empty()) c.void_ratio = number(k);
+    if (int k = column("sigma_initial_void_ratio"); k >= 0 && !cells[k].empty()) c.void_sigma = number(k);
     for (std::size_t k = 0; k < header.size(); ++k)
       if (!observables.count(header[k]) && !cells[k].empty()) c.conditions.emplace_back(header[k], cells[k]);
     cases.push_back(std::move(c));
@@ -257,28 +260,48 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
       run_all(jobs, cores, std::min<int>(concurrent, int(jobs.size())), common.quiet, reused);
   auto angle_of = [&](std::size_t job) { return results[job]["slope_angle_fit_deg"].get<double>(); };
 
-  // Baseline: mean per case over repeats, and the pooled seed-to-seed scatter.
+  auto void_of = [&](std::size_t job) { return results[job]["initial_void_ratio"].get<double>(); };
+  // Mean over a case's repeats starting at job `first`.
+  auto mean_of = [&](std::size_t first, auto value) {
+    double sum = 0.0;
+    for (int r = 0; r < repeats; ++r) sum += value(first + static_cast<std::size_t>(r));
+    return sum / repeats;
+  };
+
+  // Baseline: mean per case over repeats, and the pooled seed-to-seed scatter of
+  // each observable.
   const std::size_t n = cases.size();
-  std::vector<double> base_mean(n), base_residual(n);
-  double ss = 0.0;
+  std::vector<double> base_mean(n), base_residual(n), base_void(n);
+  double ss = 0.0, ss_void = 0.0;
   std::size_t ss_dof = 0;
   for (std::size_t c = 0; c < n; ++c) {
-    double sum = 0.0;
-    for (int r = 0; r < repeats; ++r) sum += angle_of(c * repeats + r);
-    base_mean[c] = sum / repeats;
-    for (int r = 0; r < repeats; ++r) ss += std::pow(angle_of(c * repeats + r) - base_mean[c], 2);
+    const std::size_t first = c * static_cast<std::size_t>(repeats);
+    base_mean[c] = mean_of(first, angle_of);
+    base_void[c] = mean_of(first, void_of);
+    for (int r = 0; r < repeats; ++r) {
+      ss += std::pow(angle_of(first + r) - base_mean[c], 2);
+      ss_void += std::pow(void_of(first + r) - base_void[c], 2);
+    }
     ss_dof += static_cast<std::size_t>(repeats - 1);
     base_residual[c] = cases[c].angle - base_mean[c];
   }
   const double scatter = ss_dof ? std::sqrt(ss / static_cast<double>(ss_dof)) : 0.0;
-  std::vector<double> sigma(n);
+  const double scatter_void = ss_dof ? std::sqrt(ss_void / static_cast<double>(ss_dof)) : 0.0;
+  std::vector<double> sigma(n), sigma_void(n);
   double chi2_base = 0.0;
+  std::size_t observations = 0;
   for (std::size_t c = 0; c < n; ++c) {
-    sigma[c] = std::sqrt(cases[c].sigma * cases[c].sigma + scatter * scatter / repeats);
-    sigma[c] = std::max(sigma[c], 1e-3);
+    sigma[c] = std::max(1e-3, std::sqrt(cases[c].sigma * cases[c].sigma + scatter * scatter / repeats));
     chi2_base += std::pow(base_residual[c] / sigma[c], 2);
+    ++observations;
+    if (cases[c].has_void_ratio()) {
+      sigma_void[c] =
+          std::max(1e-4, std::sqrt(std::pow(cases[c].void_sigma, 2) + scatter_void * scatter_void / repeats));
+      chi2_base += std::pow((cases[c].void_ratio - base_void[c]) / sigma_void[c], 2);
+      ++observations;
+    }
   }
-  const bool significant = chi2_base > chi2_quantile_95(n);
+  const bool significant = chi2_base > chi2_quantile_95(observations);
   double bias = 0.0;
   for (double r : base_residual) bias += r / static_cast<double>(n);
   const double base_rmse = rmse(base_residual);
@@ -288,7 +311,9 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
                         {"baseline_rmse_deg", base_rmse},
                         {"baseline_bias_deg", bias},
                         {"baseline_chi2", chi2_base},
-                        {"chi2_95", chi2_quantile_95(n)},
+                        {"chi2_95", chi2_quantile_95(observations)},
+                        {"observations", observations},
+                        {"run_scatter_void_ratio", scatter_void},
                         {"significant", significant},
                         {"run_scatter_deg", scatter},
                         {"repeats", repeats},
@@ -301,19 +326,22 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
     std::printf("  %-20s %9s %9s %9s %7s\n", "case", "measured", "simulated", "residual", "sigma");
   }
   for (std::size_t c = 0; c < n; ++c) {
-    report["cases"].push_back({{"case", cases[c].name},
-                               {"measured_deg", cases[c].angle},
-                               {"baseline_deg", base_mean[c]},
-                               {"residual_deg", base_residual[c]},
-                               {"sigma_deg", sigma[c]}});
+    report["cases"].push_back(
+        {{"case", cases[c].name},
+         {"measured_deg", cases[c].angle},
+         {"baseline_deg", base_mean[c]},
+         {"residual_deg", base_residual[c]},
+         {"sigma_deg", sigma[c]},
+         {"baseline_void_ratio", base_void[c]},
+         {"measured_void_ratio", cases[c].has_void_ratio() ? nlohmann::json(cases[c].void_ratio) : nlohmann::json()}});
     if (!common.quiet)
       std::printf("  %-20s %9.2f %9.2f %+9.2f %7.2f\n", cases[c].name.c_str(), cases[c].angle, base_mean[c],
                   base_residual[c], sigma[c]);
   }
   if (!common.quiet)
     std::printf("  bias %+.2f deg, RMSE %.2f deg; chi2 %.1f against %.1f at 95%%: misfit %s (seed scatter %.2f deg)\n",
-                bias, base_rmse, chi2_base, chi2_quantile_95(n), significant ? "SIGNIFICANT" : "not significant",
-                scatter);
+                bias, base_rmse, chi2_base, chi2_quantile_95(observations),
+                significant ? "SIGNIFICANT" : "not significant", scatter);
 
   // Each candidate: responses on its grid, fitted, held out.
   std::string cause = "none";
@@ -323,12 +351,15 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
   if (!common.quiet) std::printf("\ncandidates (95%% interval from the chi2 profile; held-out = leave-one-out):\n");
   for (const auto& cand : candidates) {
     std::vector<CaseResponse> responses(n);
-    for (std::size_t c = 0; c < n; ++c) responses[c] = {cases[c].angle, sigma[c], {}};
+    for (std::size_t c = 0; c < n; ++c) {
+      responses[c].obs.push_back({cases[c].angle, sigma[c], {}});
+      if (cases[c].has_void_ratio()) responses[c].obs.push_back({cases[c].void_ratio, sigma_void[c], {}});
+    }
     for (std::size_t g = 0; g < cand.grid.size(); ++g)
       for (std::size_t c = 0; c < n; ++c) {
-        double sum = 0.0;
-        for (int r = 0; r < repeats; ++r) sum += angle_of(job++);
-        responses[c].simulated.push_back(sum / repeats);
+        responses[c].obs[0].simulated.push_back(mean_of(job, angle_of));
+        if (cases[c].has_void_ratio()) responses[c].obs[1].simulated.push_back(mean_of(job, void_of));
+        job += static_cast<std::size_t>(repeats);
       }
     const ParameterFit fit = fit_parameter(cand.grid, responses, cand.log_scale, cand.discrete);
     // Does the candidate's effect follow the residual pattern across cases?
@@ -358,7 +389,7 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
                       {"pattern_alignment", alignment},
                       {"predicted_deg", fit.predicted},
                       {"significant_gain", better}};
-    for (const auto& r : responses) cj["simulated_deg"].push_back(r.simulated);
+    for (const auto& r : responses) cj["simulated_deg"].push_back(r.obs[0].simulated);
     report["candidates"][cand.name] = cj;
     if (!common.quiet)
       std::printf("  %-9s %s = %.4g [%.4g, %.4g]; RMSE in-sample %.2f, held-out %.2f deg; pattern %+.2f; %s\n",

@@ -50,8 +50,10 @@ Best minimise(const std::vector<double>& grid, const std::vector<CaseResponse>& 
     double chi2 = 0.0;
     for (std::size_t c = 0; c < cases.size(); ++c) {
       if (c == skip) continue;
-      const double r = (cases[c].measured - interpolate(grid, cases[c].simulated, p, log_scale)) / cases[c].sigma;
-      chi2 += r * r;
+      for (const Observation& o : cases[c].obs) {
+        const double r = (o.measured - interpolate(grid, o.simulated, p, log_scale)) / o.sigma;
+        chi2 += r * r;
+      }
     }
     b.chi2_curve.push_back(chi2);
     if (chi2 < b.chi2) b = {p, chi2, std::move(b.chi2_curve)};
@@ -62,6 +64,9 @@ Best minimise(const std::vector<double>& grid, const std::vector<CaseResponse>& 
 }  // namespace
 
 double chi2_quantile_95(std::size_t k) {
+  // Exact for few degrees of freedom, where Wilson-Hilferty is off by 1 %.
+  constexpr double kTable[] = {3.841, 5.991, 7.815, 9.488, 11.070, 12.592, 14.067, 15.507, 16.919, 18.307};
+  if (k >= 1 && k <= 10) return kTable[k - 1];
   const double n = static_cast<double>(std::max<std::size_t>(k, 1));
   const double z = 1.6448536269514722;
   const double a = 2.0 / (9.0 * n);
@@ -85,7 +90,9 @@ ParameterFit fit_parameter(const std::vector<double>& grid, const std::vector<Ca
   // Profile interval: chi2 within 3.84 of its minimum, after scaling the errors so
   // that the best fit has chi2 = degrees of freedom when it fits worse than the
   // stated errors allow (otherwise the interval would claim too much).
-  const double dof = std::max(1.0, static_cast<double>(cases.size()) - 1.0);
+  std::size_t observations = 0;
+  for (const auto& c : cases) observations += c.obs.size();
+  const double dof = std::max(1.0, static_cast<double>(observations) - 1.0);
   const double scale = std::max(1.0, best.chi2 / dof);
   f.low = std::numeric_limits<double>::infinity();
   f.high = -f.low;
@@ -96,15 +103,16 @@ ParameterFit fit_parameter(const std::vector<double>& grid, const std::vector<Ca
     }
   std::vector<double> in, out;
   for (std::size_t c = 0; c < cases.size(); ++c) {
-    f.predicted.push_back(interpolate(grid, cases[c].simulated, f.value, log_scale));
-    in.push_back(cases[c].measured - f.predicted.back());
+    const Observation& angle = cases[c].obs.front();
+    f.predicted.push_back(interpolate(grid, angle.simulated, f.value, log_scale));
+    in.push_back(angle.measured - f.predicted.back());
     if (cases.size() > 1) {
       const Best loo = minimise(grid, cases, trials, log_scale, c);
-      f.held_out_predicted.push_back(interpolate(grid, cases[c].simulated, loo.value, log_scale));
+      f.held_out_predicted.push_back(interpolate(grid, angle.simulated, loo.value, log_scale));
     } else {
       f.held_out_predicted.push_back(f.predicted.back());
     }
-    out.push_back(cases[c].measured - f.held_out_predicted.back());
+    out.push_back(angle.measured - f.held_out_predicted.back());
   }
   f.rmse_in_sample = rmse(in);
   f.rmse_held_out = rmse(out);

@@ -11,19 +11,25 @@
 
 namespace regolith {
 
-struct CaseResponse {
+/// One measured quantity of a case against its simulated response on the grid.
+struct Observation {
   double measured = 0.0;
-  double sigma = 0.0;            // total 1-sigma: measurement and simulation scatter in quadrature
+  double sigma = 0.0;             // total 1-sigma: measurement and simulation scatter in quadrature
   std::vector<double> simulated;  // one per grid value (mean over repeats)
+};
+
+/// A case's observations; the first is the slope angle, which the RMSEs report.
+struct CaseResponse {
+  std::vector<Observation> obs;
 };
 
 struct ParameterFit {
   double value = 0.0;
-  double low = 0.0, high = 0.0;  // 95 % interval (clipped to the grid: a bound at the grid's end is open)
-  double chi2 = 0.0;             // at the fitted value
-  double rmse_in_sample = 0.0;
+  double low = 0.0, high = 0.0;   // 95 % interval (clipped to the grid: a bound at the grid's end is open)
+  double chi2 = 0.0;              // at the fitted value
+  double rmse_in_sample = 0.0;    // of the first observation (the slope angle)
   double rmse_held_out = 0.0;     // leave-one-out; equals in-sample when there is one case
-  std::vector<double> predicted;  // per case, at the fitted value
+  std::vector<double> predicted;  // per case, first observation at the fitted value
   std::vector<double> held_out_predicted;
 };
 
@@ -32,7 +38,7 @@ struct ParameterFit {
 ParameterFit fit_parameter(const std::vector<double>& grid, const std::vector<CaseResponse>& cases, bool log_scale,
                            bool discrete);
 
-/// The 0.95 quantile of chi-square with k degrees of freedom (Wilson-Hilferty).
+/// The 0.95 quantile of chi-square with k degrees of freedom (a table to 10, then Wilson-Hilferty).
 double chi2_quantile_95(std::size_t k);
 
 double rmse(const std::vector<double>& residuals);

@@ -17,7 +17,8 @@ set(REGOLITH_TEST_TOPICS
     test_clump_template
     test_grain_library_templates
     test_heap_profile
-    test_collapse_scenario)
+    test_collapse_scenario
+    test_diagnosis_fit)
 
 foreach(topic IN LISTS REGOLITH_TEST_TOPICS)
   add_executable(${topic} ${topic}.cpp)
