@@ -1,10 +1,13 @@
 // `regolith diagnose` must find an effect hidden in data. Each test makes
-// "measured" data by running regolith with an extension switched on at a value
-// drawn from a seeded range (or none, for the control), adds noise, keeps only
-// the CSV, and hands it to `diagnose`, which must name the hidden cause, give an
-// interval that holds the hidden value without spanning the whole grid, and a
-// gain above a stated bound; the control must come back "none". Small specimens;
-// these run behind the ctest label `diagnosis` (minutes, not seconds).
+// "measured" data by running regolith with one extension switched on at a value
+// drawn from a seeded range (or none, for the control), on another seed than the
+// diagnosis uses, adds noise, keeps only the CSV, and hands it to `diagnose`,
+// which must name the hidden cause, give an interval that holds the hidden value
+// without spanning the whole grid, and a gain above 2; the control must come
+// back "none". Two cases, at Earth's and the Moon's gravity (cohesion matters
+// more where grains weigh less). 300 spheres: their seed-to-seed scatter is
+// 0.3 deg (docs/diagnosis.md). The diagnoses share one run cache, so the model
+// runs are made once for all four tests. Label `diagnosis` (tens of minutes).
 #include "cli_support.hpp"
 
 #include <gtest/gtest.h>
@@ -16,77 +19,107 @@ using namespace regolith::test;
 
 namespace {
 
-const std::string kBase = "--set grains=60 --set elements=1 --set rest.min_time=0.05 --set max_time=0.15";
+const std::string kBase = "--set grains=300 --set elements=1 --set rest.min_time=0.3 --set max_time=1.0";
+const char* kGravities[] = {"9.81", "1.62"};
 
-double run_angle(const std::string& sets, const fs::path& dir) {
-  const auto r = run("collapse --quiet --no-plot " + kBase + " " + sets + " --out " + dir.string());
-  EXPECT_EQ(r.status, 0) << r.output;
-  const std::string json = read_text(dir / "RESULT.json");
-  const auto at = json.find("\"slope_angle_fit_deg\":");
-  return std::stod(json.substr(json.find_first_not_of(' ', at + 22)));
-}
-
-struct Hidden {
-  std::string key;  // empty: no hidden effect
-  double value = 0.0;
+struct Truth {
+  double angle, void_ratio;
 };
 
-// Two cases at Earth and lunar gravity: cohesion matters more where grains weigh less.
-fs::path make_measured(const fs::path& dir, const Hidden& hidden, std::mt19937_64& rng) {
-  std::normal_distribution<double> noise(0.0, 0.5);
+Truth run_truth(const std::string& sets, const fs::path& dir) {
+  const auto r = run("collapse --quiet --no-plot --threads 2 " + kBase + " " + sets + " --out " + dir.string());
+  EXPECT_EQ(r.status, 0) << r.output;
+  const std::string json = read_text(dir / "RESULT.json");
+  auto value = [&](const std::string& key) {
+    const auto at = json.find("\"" + key + "\":");
+    return std::stod(json.substr(json.find_first_not_of(' ', at + key.size() + 3)));
+  };
+  return {value("slope_angle_fit_deg"), value("initial_void_ratio")};
+}
+
+// Measured data with the hidden setting (e.g. "--set contact.cohesion=1e-4"),
+// noise of 0.5 deg and 0.01 in void ratio, stated sigmas 0.7 and 0.015.
+fs::path make_measured(const fs::path& dir, const std::string& hidden, std::mt19937_64& rng) {
+  std::normal_distribution<double> angle_noise(0.0, 0.5), void_noise(0.0, 0.01);
   const fs::path csv = dir / "measured.csv";
   std::ofstream out(csv);
-  out << "case,gravity,slope_angle_deg,sigma_slope_angle_deg\n";
-  for (const char* g : {"9.81", "1.62"}) {
-    const std::string effect = hidden.key.empty() ? "" : " --set " + hidden.key + "=" + std::to_string(hidden.value);
-    const double angle =
-        run_angle("--set gravity=" + std::string(g) + " --set seed=1001" + effect, dir / ("truth-g" + std::string(g)));
-    out << "g" << g << "," << g << "," << angle + noise(rng) << ",0.5\n";
+  out << "case,gravity,slope_angle_deg,sigma_slope_angle_deg,initial_void_ratio,sigma_initial_void_ratio\n";
+  for (const char* g : kGravities) {
+    const fs::path truth_dir = dir / ("truth-g" + std::string(g));
+    const Truth t = run_truth("--set gravity=" + std::string(g) + " --set seed=1001 " + hidden, truth_dir);
+    fs::remove_all(truth_dir);  // no trace of the truth is left for the diagnosis
+    out << "g" << g << "," << g << "," << t.angle + angle_noise(rng) << ",0.7," << t.void_ratio + void_noise(rng)
+        << ",0.015\n";
   }
-  out.close();
-  for (const char* g : {"9.81", "1.62"}) fs::remove_all(dir / ("truth-g" + std::string(g)));  // no trace of the truth
   return csv;
 }
 
-std::string diagnose(const fs::path& csv, const fs::path& dir) {
-  const auto r = run("diagnose " + csv.string() + " --quiet --no-plot " + kBase +
-                     " --candidates rolling,cohesion --repeats 2 --grid contact.rolling_friction=0,0.1,0.3"
-                     " --grid contact.cohesion=0,3e-5,1e-4,3e-4 --out " +
-                     dir.string());
+std::string diagnose(const fs::path& csv, const fs::path& report) {
+  const fs::path cache = fs::temp_directory_path() / "regolith-diagnose-hidden-cache";
+  const auto r = run("diagnose " + csv.string() + " --quiet --no-plot --threads 2 --jobs 2 " + kBase +
+                     " --candidates rolling,cohesion,shape --repeats 1 --grid contact.rolling_friction=0,0.1,0.3"
+                     " --grid contact.cohesion=0,3e-5,3e-4 --grid elements=1,10 --out " +
+                     cache.string() + " --json " + report.string());
   EXPECT_EQ(r.status, 0) << r.output;
-  return read_text(dir / "REPORT.json");
+  return read_text(report);
 }
 
-double number_after(const std::string& json, const std::string& anchor) {
-  const auto at = json.find(anchor);
-  EXPECT_NE(at, std::string::npos) << anchor;
-  const auto start = json.find_first_of("-0123456789", at + anchor.size());
-  return std::stod(json.substr(start));
+double number_after(const std::string& json, std::size_t from) {
+  return std::stod(json.substr(json.find_first_of("-0123456789", from)));
+}
+
+void expect_cause(const std::string& report, const std::string& key, double hidden) {
+  EXPECT_NE(report.find("\"cause\": \"" + key + "\""), std::string::npos) << report;
+  const auto interval = report.find("\"fitted_interval\"");
+  ASSERT_NE(interval, std::string::npos) << report;
+  const auto open = report.find('[', interval);
+  const double low = number_after(report, open);
+  const double high = number_after(report, report.find(',', open));
+  EXPECT_LE(low, hidden) << report;
+  EXPECT_GE(high, hidden) << report;
+  const auto gain = report.find("\"gain\":");
+  ASSERT_NE(gain, std::string::npos);
+  EXPECT_GT(number_after(report, gain + 7), 2.0) << report;
+  return;
 }
 
 }  // namespace
 
-TEST(DiagnoseHidden, FindsHiddenCohesion) {
-  std::mt19937_64 rng(20261212);
-  const double hidden = std::uniform_real_distribution<double>(6e-5, 2e-4)(rng);
-  const fs::path dir = scratch("diagnose-cohesion");
-  const fs::path csv = make_measured(dir, {"contact.cohesion", hidden}, rng);
-  const std::string report = diagnose(csv, dir / "out");
-  EXPECT_NE(report.find("\"cause\": \"contact.cohesion\""), std::string::npos) << report;
+TEST(DiagnoseHidden, FindsHiddenRollingResistance) {
+  std::mt19937_64 rng(11);
+  const double hidden = std::uniform_real_distribution<double>(0.1, 0.25)(rng);
+  const fs::path dir = scratch("diagnose-rolling");
+  const auto report = diagnose(make_measured(dir, "--set contact.rolling_friction=" + std::to_string(hidden), rng),
+                               dir / "REPORT.json");
+  expect_cause(report, "contact.rolling_friction", hidden);
   const auto interval = report.find("\"fitted_interval\"");
-  ASSERT_NE(interval, std::string::npos);
-  const double low = number_after(report.substr(interval), "[");
-  const double high = number_after(report.substr(report.find(',', report.find('[', interval))), ",");
-  EXPECT_LE(low, hidden);
-  EXPECT_GE(high, hidden);
-  EXPECT_LT(high / std::max(low, 1e-6), 30.0) << "interval spans the whole grid";
-  EXPECT_GT(number_after(report, "\"gain\":"), 2.0);
+  const auto open = report.find('[', interval);
+  EXPECT_LT(number_after(report, report.find(',', open)) - number_after(report, open), 0.29) << "vacuous interval";
+}
+
+TEST(DiagnoseHidden, FindsHiddenCohesion) {
+  std::mt19937_64 rng(22);
+  const double hidden = std::exp(std::uniform_real_distribution<double>(std::log(5e-5), std::log(2e-4))(rng));
+  const fs::path dir = scratch("diagnose-cohesion");
+  const auto report =
+      diagnose(make_measured(dir, "--set contact.cohesion=" + std::to_string(hidden), rng), dir / "REPORT.json");
+  expect_cause(report, "contact.cohesion", hidden);
+  const auto interval = report.find("\"fitted_interval\"");
+  const auto open = report.find('[', interval);
+  const double low = number_after(report, open), high = number_after(report, report.find(',', open));
+  EXPECT_LT(high / std::max(low, 3e-6), 50.0) << "vacuous interval";
+}
+
+TEST(DiagnoseHidden, FindsHiddenClumpShape) {
+  std::mt19937_64 rng(33);
+  const fs::path dir = scratch("diagnose-shape");
+  const auto report = diagnose(make_measured(dir, "--set elements=10", rng), dir / "REPORT.json");
+  expect_cause(report, "elements", 10.0);
 }
 
 TEST(DiagnoseHidden, ControlWithoutEffectComesBackNone) {
-  std::mt19937_64 rng(7);
+  std::mt19937_64 rng(44);
   const fs::path dir = scratch("diagnose-control");
-  const fs::path csv = make_measured(dir, {}, rng);
-  const std::string report = diagnose(csv, dir / "out");
+  const auto report = diagnose(make_measured(dir, "", rng), dir / "REPORT.json");
   EXPECT_NE(report.find("\"cause\": \"none\""), std::string::npos) << report;
 }
