@@ -49,7 +49,8 @@ const std::map<std::string, std::set<std::string>>& allowed_keys() {
       {"",
        {"grains", "elements", "library", "size_scale", "seed", "gravity", "density", "time_step", "max_time", "contact",
         "specimen", "floor", "settle", "rest", "output", "neighbor"}},
-      {"contact", {"model", "kn", "kt", "cn", "ct", "friction_deg", "restitution", "rolling_friction", "cohesion"}},
+      {"contact", {"model", "kn", "kt", "cn", "ct", "friction_deg", "restitution", "rolling_friction", "cohesion",
+                   "stiffness_scale"}},
       {"specimen", {"width", "height", "depth", "solid_fraction"}},
       {"floor", {"kind", "length"}},
       {"settle", {"kinetic_energy", "max_time"}},
@@ -165,6 +166,7 @@ CollapseScenario load_collapse_scenario(const std::filesystem::path& file, const
     if (!(s.restitution > 0.0 && s.restitution <= 1.0))
       ctx.fail("contact.restitution", "must be in (0, 1] (got " + format_number(s.restitution) + ")");
   }
+  positive("contact.stiffness_scale", s.stiffness_scale);
   non_negative("neighbor.skin", s.params.skin);
 
   non_negative("specimen.width", s.width);
@@ -219,6 +221,7 @@ std::vector<std::pair<std::string, std::string>> collapse_keys(const CollapseSce
       {"contact.friction_deg", n(std::atan(c.friction) * 180.0 / std::numbers::pi)},
       {"contact.rolling_friction", n(c.rolling_friction)},
       {"contact.cohesion", n(c.cohesion)},
+      {"contact.stiffness_scale", n(s.stiffness_scale)},
       {"neighbor.skin", n(s.params.skin)},
       {"specimen.width", n(s.width)},
       {"specimen.height", n(s.height)},

@@ -55,6 +55,7 @@ TEST(CollapseScenario, EveryKeyCanBeSet) {
                                                      "contact.ct=1e-5",
                                                      "contact.friction_deg=35",
                                                      "contact.restitution=0.5",
+                                                     "contact.stiffness_scale=10",
                                                      "contact.rolling_friction=0.1",
                                                      "contact.cohesion=1e-4",
                                                      "specimen.width=2e-3",
@@ -80,6 +81,7 @@ TEST(CollapseScenario, EveryKeyCanBeSet) {
   EXPECT_DOUBLE_EQ(s.params.contact.kn, 20.0);
   EXPECT_NEAR(s.params.contact.friction, std::tan(35.0 * std::numbers::pi / 180.0), 1e-15);
   EXPECT_DOUBLE_EQ(s.restitution, 0.5);
+  EXPECT_DOUBLE_EQ(s.stiffness_scale, 10.0);
   EXPECT_DOUBLE_EQ(s.params.contact.rolling_friction, 0.1);
   EXPECT_DOUBLE_EQ(s.params.contact.cohesion, 1e-4);
   EXPECT_DOUBLE_EQ(s.width, 2e-3);
