@@ -1,0 +1,29 @@
+#!/bin/sh
+# The collapse-test validation runs of docs/validation.md (Figs. 22-27 of the
+# paper). Each sweep is resumable: rerun the script and finished points are
+# skipped. Usage: validation/collapse-sweeps.sh [PART] with PART one of
+#   fig22 (600 grains, K = 1, 2, 5, 10), fig24-26 (300 grains, K = 1: friction,
+#   stiffness, restitution), fig24-k10 (300 grains, K = 10: friction),
+#   floors (300 spheres on the three floors), fig27 (3000 grains, K = 1 and 10),
+# or nothing for all. Output in validation-runs/.
+set -eu
+cd "$(dirname "$0")/.."
+R=./build/release/apps/regolith
+OUT=validation-runs
+part=${1:-all}
+run() { [ "$part" = all ] || [ "$part" = "$1" ]; }
+
+run fig22 && $R sweep --preset paper --vary elements=1,2,5,10 --jobs 1 --checkpoint-every 0.05 --out $OUT/fig22-600
+if run fig24-26; then
+  $R sweep --preset paper --set grains=300 --set elements=1 --vary contact.friction_deg=5,15,27,40 --out $OUT/fig24-k1
+  $R sweep --preset paper --set grains=300 --set elements=1 --set time_step=0 --vary contact.stiffness_scale=0.1,1,10 \
+    --out $OUT/fig25-k1
+  $R sweep --preset paper --set grains=300 --set elements=1 --vary contact.restitution=0.1,0.5,0.9 --out $OUT/fig26-k1
+fi
+run fig24-k10 && $R sweep --preset paper --set grains=300 --set elements=10 --vary contact.friction_deg=5,15,27,40 \
+  --jobs 1 --checkpoint-every 0.05 --out $OUT/fig24-k10
+run floors && $R sweep --preset paper --set grains=300 --set elements=1 --vary floor.kind=column,smooth,full \
+  --vary specimen.depth=0.2e-3,0.4e-3 --out $OUT/floors-k1
+run fig27 && $R sweep --preset paper --set grains=3000 --vary elements=1,10 --jobs 1 --checkpoint-every 0.02 \
+  --out $OUT/fig27-3000
+exit 0
