@@ -181,8 +181,8 @@ CollapseResult CollapseRun::run(const CollapseOutputs& out) {
     if (out.checkpoint_every > 0.0 && book_.phase != CollapsePhase::done &&
         std::floor(t / out.checkpoint_every) >
             std::floor((t - static_cast<double>(chunk) * dt) / out.checkpoint_every)) {
-      book_.wall_before = wall();
       Checkpoint c{scenario_text() + "# snapshots\n", book_numbers(), sim.dynamic_state()};
+      c.numbers["wall_before"] = wall();  // what a resumed run starts its wall clock from
       for (const SnapshotEntry& e : snapshots_)
         c.text += e.file + " " + format_number(e.time) + " " + std::to_string(e.elements) + "\n";
       write_checkpoint(checkpoint_file, c);
