@@ -24,6 +24,15 @@ HeapProfile profile_of(const Simulation& sim, double bin) {
   return surface_profile(sim.elements().position, sim.elements().radius, fixed, bin);
 }
 
+// The criteria look at translation only: a grain spinning in place about the
+// vertical (nothing in the contact law resists twisting) changes nothing in the
+// heap, yet would keep the total kinetic energy up for ever.
+double translational_energy(const Simulation& sim) {
+  double sum = 0.0;
+  for (ClumpId c = 0; c < sim.clumps().size(); ++c) sum += sim.translational_kinetic_energy(c);
+  return sum;
+}
+
 std::string snapshot_name(std::size_t index) {
   char name[32];
   std::snprintf(name, sizeof name, "snapshots/snap_%06zu", index);
@@ -153,7 +162,7 @@ CollapseResult CollapseRun::run(const CollapseOutputs& out) {
   while (book_.phase != CollapsePhase::done) {
     sim.step(chunk);
     const double t = sim.time();
-    double ke = sim.kinetic_energy();
+    double ke = translational_energy(sim);
     double ratio = ke / specimen_.energy_scale;
     if (book_.phase == CollapsePhase::settling) {
       if ((t >= book_.fall_time && ratio < s.settle_kinetic_energy) || t >= s.settle_max_time) open_gate();
@@ -161,7 +170,7 @@ CollapseResult CollapseRun::run(const CollapseOutputs& out) {
       const std::size_t before = book_.escaped_grains;
       freeze_escaped();
       if (book_.escaped_grains != before) {
-        ke = sim.kinetic_energy();
+        ke = translational_energy(sim);
         ratio = ke / specimen_.energy_scale;
       }
       const double since = t - book_.gate_time;

@@ -29,7 +29,7 @@ struct CollapseStatus {
   double time;        // s since the start
   double since_gate;  // s since the gate opened (0 while settling)
   std::uint64_t steps;
-  double kinetic_energy;  // J
+  double kinetic_energy;  // J, translational (what the criteria use)
   double energy_ratio;    // KE / (sum m g d), what the settle and rest criteria compare
 };
 
