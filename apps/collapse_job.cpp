@@ -156,6 +156,8 @@ nlohmann::json run_collapse_job(const CollapseJob& job) {
         {"library", sp.library_source},
         {"library_mean_surface_error", sp.library_mean_surface_error},
         {"effective_cn_kg_per_s", sim.params().contact.cn},
+        {"effective_kn_N_per_m", sim.params().contact.kn},
+        {"effective_kt_N_per_m", sim.params().contact.kt},
         {"time_step_s", sim.params().time_step},
         {"contact_model", sim.params().contact_model}}},
       {"parameters", parameters_json(s)},

@@ -130,6 +130,8 @@ CollapseSpecimen build_collapse_specimen(const CollapseScenario& s, int threads)
   out.library_mean_surface_error = s.elements == 1 ? 0.0 : es_sum / n;
 
   SimulationParams params = s.params;
+  params.contact.kn *= s.stiffness_scale;
+  params.contact.kt *= s.stiffness_scale;
   params.threads = threads;
   params.gravity = Vec3(0.0, 0.0, -s.gravity);
   if (s.restitution > 0.0)

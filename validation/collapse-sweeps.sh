@@ -18,7 +18,7 @@ if run fig24-26; then
   $R sweep --preset paper --set grains=300 --set elements=1 --vary contact.friction_deg=5,15,27,40 --out $OUT/fig24-k1
   $R sweep --preset paper --set grains=300 --set elements=1 --set time_step=0 --vary contact.stiffness_scale=0.1,1,10 \
     --out $OUT/fig25-k1
-  $R sweep --preset paper --set grains=300 --set elements=1 --vary contact.restitution=0.1,0.5,0.9 --out $OUT/fig26-k1
+  $R sweep --preset paper --set grains=300 --set elements=1 --set time_step=0 --vary contact.restitution=0.1,0.5,0.9 --out $OUT/fig26-k1
 fi
 run fig24-k10 && $R sweep --preset paper --set grains=300 --set elements=10 --vary contact.friction_deg=5,15,27,40 \
   --jobs 1 --checkpoint-every 0.05 --out $OUT/fig24-k10

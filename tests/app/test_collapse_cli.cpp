@@ -31,7 +31,7 @@ TEST(CollapseCli, WritesResultProfileSnapshotsAndPlot) {
   const fs::path dir = scratch("collapse-outputs");
   const auto r =
       run("collapse --quiet --set grains=60 --set elements=1 --set rest.min_time=0.05 "
-          "--set output.snapshot_every=0.02 --out " +
+          "--set output.snapshot_every=0.02 --set contact.stiffness_scale=2 --set time_step=0 --out " +
           dir.string() + " --json " + (dir / "copy.json").string());
   ASSERT_EQ(r.status, 0) << r.output;
   for (const char* f : {"RESULT.json", "profile.csv", "final_state.csv", "heap.png", "snapshots.xdmf", "scenario.toml",
@@ -42,6 +42,8 @@ TEST(CollapseCli, WritesResultProfileSnapshotsAndPlot) {
                           "wall_s", "grains", "spheres_total", "parameters"})
     EXPECT_NE(result.find(std::string("\"") + key + "\""), std::string::npos) << key;
   EXPECT_EQ(json_number(result, "grains"), "60");
+  EXPECT_EQ(std::stod(json_number(result, "effective_kn_N_per_m")), 20.0);  // stiffness_scale reaches the law
+  EXPECT_EQ(std::stod(json_number(result, "effective_kt_N_per_m")), 5.0);
   const double angle = std::stod(json_number(result, "slope_angle_fit_deg"));
   EXPECT_GT(angle, 5.0);
   EXPECT_LT(angle, 60.0);
