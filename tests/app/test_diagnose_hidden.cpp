@@ -51,6 +51,8 @@ fs::path make_measured(const fs::path& dir, const std::string& hidden, std::mt19
     out << "g" << g << "," << g << "," << t.angle + angle_noise(rng) << ",0.7," << t.void_ratio + void_noise(rng)
         << ",0.015\n";
   }
+  out.close();
+  EXPECT_TRUE(out) << "could not write " << csv;
   return csv;
 }
 
