@@ -214,7 +214,8 @@ CollapseSpecimen build_collapse_specimen(const CollapseScenario& s, int threads)
   Wall gate{"gate", Vec3(out.width, 0, 0), -Vec3::UnitX()};
   // A plate spanning the column's height and depth (and far beyond): it only
   // has to hold the column until it is removed.
-  gate.lo = Vec3(out.width, -1.0, 0.0);
+  // With a fixed floor layer the gate stands on it rather than cutting through it.
+  gate.lo = Vec3(out.width, -1.0, box.floor);
   gate.hi = Vec3(out.width, 1.0, 1.0);
   out.gate_wall = sim->add_wall(gate);
   sim->set_periodic(1, 0.0, out.depth);
