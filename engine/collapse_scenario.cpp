@@ -159,8 +159,9 @@ CollapseScenario load_collapse_scenario(const std::filesystem::path& file, const
   if (auto* n = node("contact.friction_deg")) {
     const double deg = key_number(ctx, *n, "contact.friction_deg");
     if (deg < 0.0 || deg >= 90.0) ctx.fail("contact.friction_deg", "must be in [0, 90) degrees");
-    c.friction = std::tan(deg * std::numbers::pi / 180.0);
+    s.friction_deg = deg;
   }
+  c.friction = std::tan(s.friction_deg * std::numbers::pi / 180.0);
   if (auto* n = node("contact.restitution")) {
     s.restitution = key_number(ctx, *n, "contact.restitution");
     if (!(s.restitution > 0.0 && s.restitution <= 1.0))
@@ -218,7 +219,7 @@ std::vector<std::pair<std::string, std::string>> collapse_keys(const CollapseSce
       {"contact.kt", n(c.kt)},
       {"contact.cn", n(c.cn)},
       {"contact.ct", n(c.ct)},
-      {"contact.friction_deg", n(std::atan(c.friction) * 180.0 / std::numbers::pi)},
+      {"contact.friction_deg", n(s.friction_deg)},
       {"contact.rolling_friction", n(c.rolling_friction)},
       {"contact.cohesion", n(c.cohesion)},
       {"contact.stiffness_scale", n(s.stiffness_scale)},

@@ -34,6 +34,7 @@ struct CollapseScenario {
   double density = 2700.0;      // kg/m^3
   SimulationParams params;      // time step, contact law (contact.*), threads
   double restitution = 0.0;     // > 0: cn from Eq. 2 for the mean grain mass, instead of contact.cn
+  double friction_deg = 27.0;   // contact.friction_deg as given (params.contact.friction is its tangent)
   double stiffness_scale = 1.0;  // multiplies kn and kt (the paper's stiffness sweep, Fig. 25)
   double width = 0.0;           // m, specimen (column) width; 0: the paper's 1.0 mm scaled with grains
   double height = 0.0;          // m, nominal settled height; 0: the paper's 1.3 mm scaled with grains
