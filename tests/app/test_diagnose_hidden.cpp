@@ -6,7 +6,7 @@
 // without spanning the whole grid, and a gain above 2; the control must come
 // back "none". Two cases, at Earth's and the Moon's gravity (cohesion matters
 // more where grains weigh less). 300 spheres: their seed-to-seed scatter is
-// 0.3 deg (docs/diagnosis.md). The diagnoses share one run cache, so the model
+// 0.84 deg (docs/diagnosis.md). The diagnoses share one run cache, so the model
 // runs are made once for all four tests. Label `diagnosis` (tens of minutes).
 #include "cli_support.hpp"
 
@@ -38,7 +38,8 @@ Truth run_truth(const std::string& sets, const fs::path& dir) {
 }
 
 // Measured data with the hidden setting (e.g. "--set contact.cohesion=1e-4"),
-// noise of 0.5 deg and 0.01 in void ratio, stated sigmas 0.7 and 0.015.
+// noise of 0.5 deg and 0.01 in void ratio. The stated sigmas, 1.0 deg and 0.02,
+// also cover the seed-to-seed scatter of the model (0.84 deg over 15 seeds).
 fs::path make_measured(const fs::path& dir, const std::string& hidden, std::mt19937_64& rng) {
   std::normal_distribution<double> angle_noise(0.0, 0.5), void_noise(0.0, 0.01);
   const fs::path csv = dir / "measured.csv";
@@ -48,8 +49,8 @@ fs::path make_measured(const fs::path& dir, const std::string& hidden, std::mt19
     const fs::path truth_dir = dir / ("truth-g" + std::string(g));
     const Truth t = run_truth("--set gravity=" + std::string(g) + " --set seed=1001 " + hidden, truth_dir);
     fs::remove_all(truth_dir);  // no trace of the truth is left for the diagnosis
-    out << "g" << g << "," << g << "," << t.angle + angle_noise(rng) << ",0.7," << t.void_ratio + void_noise(rng)
-        << ",0.015\n";
+    out << "g" << g << "," << g << "," << t.angle + angle_noise(rng) << ",1.0," << t.void_ratio + void_noise(rng)
+        << ",0.02\n";
   }
   out.close();
   EXPECT_TRUE(out) << "could not write " << csv;
@@ -58,10 +59,11 @@ fs::path make_measured(const fs::path& dir, const std::string& hidden, std::mt19
 
 std::string diagnose(const fs::path& csv, const fs::path& report) {
   const fs::path cache = fs::temp_directory_path() / "regolith-diagnose-hidden-cache";
-  const auto r = run("diagnose " + csv.string() + " --quiet --no-plot --threads 2 --jobs 2 " + kBase +
-                     " --candidates rolling,cohesion,shape --repeats 1 --grid contact.rolling_friction=0,0.1,0.3"
-                     " --grid contact.cohesion=0,3e-5,3e-4 --grid elements=1,10 --out " +
-                     cache.string() + " --json " + report.string());
+  const auto r =
+      run("diagnose " + csv.string() + " --quiet --no-plot --threads 2 --jobs 2 " + kBase +
+          " --candidates rolling,cohesion,shape --repeats 1 --grid contact.rolling_friction=0,0.05,0.1,0.2,0.3"
+          " --grid contact.cohesion=0,3e-5,6e-5,1e-4,2e-4,3e-4 --grid elements=1,10 --out " +
+          cache.string() + " --json " + report.string());
   EXPECT_EQ(r.status, 0) << r.output;
   return read_text(report);
 }
