@@ -1,6 +1,6 @@
 # Google Benchmark targets; bench/run.sh runs them and keeps the JSON.
 find_package(benchmark REQUIRED)
-add_executable(regolith_bench bench_engine.cpp beds.cpp)
+add_executable(regolith_bench bench_engine.cpp beds.cpp columns.cpp)
 target_link_libraries(regolith_bench PRIVATE regolith_engine benchmark::benchmark regolith_warnings)
 
 # Segmentation against synthetic phantoms: `ctest -L validation` (results in docs/segmentation.md).
@@ -12,3 +12,16 @@ set_tests_properties(segmentation_validation PROPERTIES LABELS validation TIMEOU
 # regolith's side of bench/compare-peers.sh (issue 7's cases B1/B2 against LIGGGHTS).
 add_executable(regolith_peers peers_main.cpp columns.cpp beds.cpp)
 target_link_libraries(regolith_peers PRIVATE regolith_engine regolith_warnings)
+
+# Benchmark smoke run (CI, label bench): every benchmark on its smallest case and
+# the peer runner, on specimens settled for 2 ms only (REGOLITH_BENCH_QUICK), so
+# it checks that they run, not what they measure.
+add_test(NAME bench_smoke
+         COMMAND regolith_bench "--benchmark_filter=tiles:1/|elements:3000/" --benchmark_min_time=0.001)
+add_test(NAME bench_peers_smoke COMMAND regolith_peers run --kind spheres --elements 3000 --phase flowing --steps 20
+                                        --threads 2)
+add_test(NAME bench_peers_restitution COMMAND regolith_peers restitution)
+set_tests_properties(bench_smoke bench_peers_smoke bench_peers_restitution
+                     PROPERTIES LABELS bench ENVIRONMENT REGOLITH_BENCH_QUICK=1 TIMEOUT 600
+                                WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(bench_peers_smoke PROPERTIES DEPENDS bench_smoke)

@@ -5,6 +5,7 @@
 #include "engine/random.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -42,6 +43,8 @@ namespace {
 Simulation new_bed(int threads, double width) {
   SimulationParams p;  // Table 3 in SI
   p.threads = threads;
+  // A quick (CI smoke) specimen is caught mid-fall, with collisions under way.
+  if (quick_specimens()) p.max_initial_overlap = 0.5;
   Simulation sim(p);
   sim.add_wall(Wall{"floor", Vec3::Zero(), Vec3::UnitZ()});
   sim.set_periodic(0, 0.0, width);
@@ -122,7 +125,8 @@ bool load_block(const std::filesystem::path& file, Block& b) {
 namespace {
 
 Block settled_block(BedKind kind, const std::filesystem::path& cache) {
-  const auto file = cache / (kind == BedKind::spheres ? "bed-spheres-v1.txt" : "bed-clumps10-v1.txt");
+  const auto file = cache / (std::string(kind == BedKind::spheres ? "bed-spheres-v1" : "bed-clumps10-v1") +
+                             (quick_specimens() ? "-quick.txt" : ".txt"));
   Block b;
   if (load_block(file, b)) return b;
   b = random_block(kind);
@@ -132,9 +136,10 @@ Block settled_block(BedKind kind, const std::filesystem::path& cache) {
   for (const auto& t : b.templates) sim.add_template(t);
   for (const auto& c : b.clumps) sim.add_clump(c.shape, ClumpInit{c.position, c.orientation});
   sim.initialize();
-  const auto steps = static_cast<std::size_t>(kSettleTime / sim.params().time_step);
+  const auto steps = static_cast<std::size_t>((quick_specimens() ? 0.002 : kSettleTime) / sim.params().time_step);
   while (sim.steps_done() < steps) sim.step(1000);
   std::fprintf(stderr, "settled: kinetic energy %.3g J after %.3f s\n", sim.kinetic_energy(), sim.time());
+  std::filesystem::create_directories(cache);
   save_block(file, b, sim);
   Block loaded;
   load_block(file, loaded);
@@ -142,6 +147,8 @@ Block settled_block(BedKind kind, const std::filesystem::path& cache) {
 }
 
 }  // namespace
+
+bool quick_specimens() { return std::getenv("REGOLITH_BENCH_QUICK") != nullptr; }
 
 std::size_t block_elements(BedKind kind) { return kind == BedKind::spheres ? kBlockSpheres : 10 * kBlockClumps; }
 

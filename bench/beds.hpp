@@ -42,6 +42,12 @@ void save_block(const std::filesystem::path& file, const Block& b, const Simulat
 /// False if the file is missing or incomplete.
 bool load_block(const std::filesystem::path& file, Block& b);
 
+/// True when REGOLITH_BENCH_QUICK is set (the CI smoke run): specimens are then
+/// settled for 2 ms only, and cached under other names, so that the benchmarks
+/// can be checked to run in seconds on a fresh clone. Timings of such a run mean
+/// nothing.
+bool quick_specimens();
+
 /// Elements in one block of each kind.
 std::size_t block_elements(BedKind kind);
 

@@ -1,9 +1,14 @@
 // Google Benchmark suite of the engine on settled beds: the contact force
-// kernel alone (pairs/s), the neighbour-list build, and a whole step
-// (element-steps/s), for 3k/30k/300k spheres and 3,000 ten-sphere clumps.
+// kernel alone (pairs/s), the neighbour-list build, the reductions, the
+// integration, and a whole step (element-steps/s), for 3k/30k/300k spheres and
+// ten-sphere clumps: the periodic beds of bench/beds.hpp and the peer cases B1
+// and B2 of bench/columns.hpp (walls, gate, periodic y), settled and flowing.
 // Run by bench/run.sh, which keeps the JSON output.
 #include "bench/beds.hpp"
+#include "bench/columns.hpp"
+#include "engine/integrator.hpp"
 #include "kernels/contact_models.hpp"
+#include "kernels/reduction.hpp"
 
 #include <benchmark/benchmark.h>
 
@@ -71,6 +76,80 @@ void BM_Step(benchmark::State& state, BedKind kind) {
       static_cast<double>(sim.rebuilds() - rebuilds0) / static_cast<double>(10 * state.iterations());
   counters(state, sim);
 }
+
+// --- the peer cases B1 (spheres) and B2 (ten-sphere clumps) -----------------
+
+Simulation& column(BedKind kind, std::size_t elements, Phase phase, int threads) {
+  static std::map<std::tuple<int, std::size_t, int, int>, Column> columns;
+  auto& slot = columns[{static_cast<int>(kind), elements, static_cast<int>(phase), threads}];
+  if (!slot.sim) slot = make_column(ColumnSpec{kind, elements, phase, threads});
+  return *slot.sim;
+}
+
+BedKind kind_arg(std::int64_t k) { return k == 0 ? BedKind::spheres : BedKind::clumps10; }
+Phase phase_arg(std::int64_t k) { return k == 0 ? Phase::settled : Phase::flowing; }
+
+// Arguments: {kind 0 B1 / 1 B2, elements, phase 0 settled / 1 flowing, threads}.
+void BM_ColumnStep(benchmark::State& state) {
+  Simulation& sim = column(kind_arg(state.range(0)), static_cast<std::size_t>(state.range(1)),
+                           phase_arg(state.range(2)), static_cast<int>(state.range(3)));
+  const std::uint64_t rebuilds0 = sim.rebuilds();
+  for (auto _ : state) sim.step(10);
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * 10 * sim.elements().size()));
+  state.counters["rebuilds_per_step"] =
+      static_cast<double>(sim.rebuilds() - rebuilds0) / static_cast<double>(10 * state.iterations());
+  counters(state, sim);
+}
+
+// The element and clump sums (row, column, walls; then per clump) of a step, on
+// the column's current contact outputs (pairs/s is not the unit: elements/s).
+void BM_Reduction(benchmark::State& state) {
+  Simulation& sim = column(kind_arg(state.range(0)), static_cast<std::size_t>(state.range(1)),
+                           phase_arg(state.range(2)), static_cast<int>(state.range(3)));
+  const Executor exec(static_cast<int>(state.range(3)));
+  const auto state_now = sim.dynamic_state();
+  std::vector<Vec3> ef(sim.elements().size()), et(sim.elements().size()), cf(sim.clumps().size()),
+      ct(sim.clumps().size());
+  for (auto _ : state) {
+    reduce_to_clumps_fused(
+        exec, sim.contacts(), WallForces{state_now.wall_force, state_now.wall_torque, state_now.wall_active},
+        sim.elements().position, sim.clumps().position,
+        ClumpRanges{sim.clumps().first_element, sim.clumps().element_count}, ef, et, cf, ct, [](std::size_t) {});
+    benchmark::DoNotOptimize(cf.data());
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * sim.elements().size()));
+  counters(state, sim);
+}
+
+// The first half of a step: half kick, drift, element placement and the
+// displacement check, on private copies of the stores (elements/s).
+void BM_Integration(benchmark::State& state) {
+  Simulation& sim = column(kind_arg(state.range(0)), static_cast<std::size_t>(state.range(1)),
+                           phase_arg(state.range(2)), static_cast<int>(state.range(3)));
+  const Executor exec(static_cast<int>(state.range(3)));
+  ClumpStore clumps = sim.clumps();
+  ElementStore elements = sim.elements();
+  const std::vector<Vec3> reference = elements.position;
+  const double dt = sim.params().time_step;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(kick_drift_place(exec, clumps, elements, sim.params().gravity, 0.5 * dt, dt, reference));
+  }
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * sim.elements().size()));
+  counters(state, sim);
+}
+
+void column_args(benchmark::internal::Benchmark* b) {
+  for (int threads : {1, 2}) {
+    for (int elements : {3000, 30000, 300000})
+      for (int phase : {0, 1}) b->Args({0, elements, phase, threads});
+    for (int elements : {3000, 30000, 300000}) b->Args({1, elements, 0, threads});
+  }
+  b->ArgNames({"kind", "elements", "phase", "threads"})->Unit(benchmark::kMillisecond)->UseRealTime();
+}
+
+BENCHMARK(BM_ColumnStep)->Apply(column_args);
+BENCHMARK(BM_Reduction)->Apply(column_args);
+BENCHMARK(BM_Integration)->Apply(column_args);
 
 // Arguments: {tiles of the 3,000-element block, threads}.
 void sphere_args(benchmark::internal::Benchmark* b) {

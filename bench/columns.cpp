@@ -34,6 +34,8 @@ double column_width(const Block& b) {
 Simulation column_sim(int threads, double width, double depth) {
   SimulationParams p;  // Table 3 in SI, dt 1e-6 s, gravity 9.81
   p.threads = threads;
+  // A quick (CI smoke) specimen is caught mid-fall, with collisions under way.
+  if (quick_specimens()) p.max_initial_overlap = 0.5;
   Simulation sim(p);
   sim.add_wall(Wall{"floor", Vec3::Zero(), Vec3::UnitZ()});
   sim.add_wall(Wall{"back", Vec3::Zero(), Vec3::UnitX()});
@@ -68,7 +70,7 @@ Block random_column(BedKind kind, std::size_t elements) {
 
 Block settled_column(BedKind kind, std::size_t elements, const std::filesystem::path& cache) {
   const auto file = cache / ("column-" + std::string(kind == BedKind::spheres ? "spheres" : "clumps10") + "-" +
-                             std::to_string(elements) + "-v1.txt");
+                             std::to_string(elements) + (quick_specimens() ? "-v1-quick.txt" : "-v1.txt"));
   Block b;
   if (load_block(file, b)) return b;
   b = random_column(kind, elements);
@@ -84,7 +86,7 @@ Block settled_column(BedKind kind, std::size_t elements, const std::filesystem::
   // Time for the top layer to reach the floor in free fall from kFallSpeed.
   const double g = 9.81;
   const double landing = (-kFallSpeed + std::sqrt(kFallSpeed * kFallSpeed + 2.0 * g * top)) / g;
-  const double end = landing + kRestTime;
+  const double end = quick_specimens() ? 0.002 : landing + kRestTime;
   std::fprintf(stderr, "settling the %s column (%zu clumps, %zu elements, W = %.3g mm) for %.3f s once; cached in %s\n",
                kind == BedKind::spheres ? "sphere" : "clump", b.clumps.size(), sim.elements().size(), width * 1e3, end,
                file.string().c_str());

@@ -8,8 +8,10 @@
 #include "engine/parallel.hpp"
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 namespace regolith {
@@ -22,10 +24,9 @@ struct WallForces {
 
 /// Force and torque on element e from its row, its column and the active walls,
 /// in that fixed order. `walls_on` lists the active walls; n is the element count.
-inline void sum_element(const ContactStore& contacts, const WallForces& walls, std::span<const std::size_t> walls_on,
-                        std::size_t n, std::size_t e, Vec3& force, Vec3& torque) {
-  Vec3 f = Vec3::Zero();
-  Vec3 t = Vec3::Zero();
+inline void sum_element_pairs(const ContactStore& contacts, std::size_t e, Vec3& f, Vec3& t) {
+  f = Vec3::Zero();
+  t = Vec3::Zero();
   for (ContactId p = contacts.row_start[e]; p < contacts.row_start[e + 1]; ++p) {
     f += contacts.force_on_first[p];
     t += contacts.torque_on_first[p];
@@ -35,6 +36,12 @@ inline void sum_element(const ContactStore& contacts, const WallForces& walls, s
     f -= contacts.force_on_first[p];
     t += contacts.torque_on_second[p];
   }
+}
+
+inline void sum_element(const ContactStore& contacts, const WallForces& walls, std::span<const std::size_t> walls_on,
+                        std::size_t n, std::size_t e, Vec3& force, Vec3& torque) {
+  Vec3 f, t;
+  sum_element_pairs(contacts, e, f, t);
   for (std::size_t w : walls_on) {
     f += walls.force[w * n + e];
     t += walls.torque[w * n + e];
@@ -58,11 +65,14 @@ void reduce_to_clumps(const Executor& exec, std::span<const Vec3> element_positi
 /// reduce_to_elements and reduce_to_clumps fused in one pass over clumps (the
 /// same sums in the same order, so bitwise the same results), then after(c) for
 /// each clump once its force and torque are known (e.g. the closing half kick).
-template <class After>
+/// element_walls(e, f, t), if given, adds element e's wall contacts to f and t in
+/// wall order instead of reading the wall slots (the wall pass done in place).
+template <class After, class ElementWalls = std::nullptr_t>
 void reduce_to_clumps_fused(const Executor& exec, const ContactStore& contacts, const WallForces& walls,
                             std::span<const Vec3> element_position, std::span<const Vec3> clump_position,
                             const ClumpRanges& ranges, std::span<Vec3> element_force, std::span<Vec3> element_torque,
-                            std::span<Vec3> clump_force, std::span<Vec3> clump_torque, After&& after) {
+                            std::span<Vec3> clump_force, std::span<Vec3> clump_torque, After&& after,
+                            ElementWalls&& element_walls = nullptr) {
   const std::size_t n = element_force.size();
   // The active walls, without allocating for the usual few.
   std::array<std::size_t, 16> few{};
@@ -85,7 +95,15 @@ void reduce_to_clumps_fused(const Executor& exec, const ContactStore& contacts, 
       Vec3 t = Vec3::Zero();
       const ElementId first = ranges.first_element[c];
       for (ElementId e = first; e < first + ranges.element_count[c]; ++e) {
-        sum_element(contacts, walls, on, n, e, element_force[e], element_torque[e]);
+        if constexpr (std::is_same_v<std::decay_t<ElementWalls>, std::nullptr_t>) {
+          sum_element(contacts, walls, on, n, e, element_force[e], element_torque[e]);
+        } else {
+          Vec3 fe, te;
+          sum_element_pairs(contacts, e, fe, te);
+          element_walls(std::size_t{e}, fe, te);
+          element_force[e] = fe;
+          element_torque[e] = te;
+        }
         f += element_force[e];
         t += (element_position[e] - clump_position[c]).cross(element_force[e]) + element_torque[e];
       }

@@ -17,29 +17,36 @@ struct WallSlots {
   std::span<ContactHistory> history;
 };
 
+/// Element e against one wall: its force, torque and history slots.
+template <class Model>
+inline void wall_contact(const Model& model, const BodyView& body, const Wall& wall,
+                         const typename Model::Params& params, double dt, std::size_t e, Vec3& force, Vec3& torque,
+                         ContactHistory& history) {
+  const ElementId id = static_cast<ElementId>(e);
+  const double r = body.element_radius[e];
+  ContactGeometry g{};
+  if (!wall.touch(body.element_position[e], r, g)) {
+    history = ContactHistory{};
+    force.setZero();
+    torque.setZero();
+    return;
+  }
+  g.effective_radius = r;
+  const double arm = r - 0.5 * g.overlap;
+  const Vec3 v = body.point_velocity(id, body.element_arm(id) + arm * g.normal);
+  const ContactForce f =
+      model(g, PairKinematics{-v, -body.clump_angular_velocity[body.element_owner[e]]}, params, dt, history);
+  force = f.force_on_i;
+  torque = arm * g.normal.cross(f.force_on_i) + f.couple_on_i;
+}
+
 template <class Model>
 void wall_force_pass(const Executor& exec, const BodyView& body, const Wall& wall, const typename Model::Params& params,
                      double dt, WallSlots out) {
   const Model model{};
   exec.for_range(body.element_position.size(), 4096, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t e = begin; e < end; ++e) {
-      const ElementId id = static_cast<ElementId>(e);
-      const double r = body.element_radius[e];
-      ContactGeometry g{};
-      if (!wall.touch(body.element_position[e], r, g)) {
-        out.history[e] = ContactHistory{};
-        out.force[e].setZero();
-        out.torque[e].setZero();
-        continue;
-      }
-      g.effective_radius = r;
-      const double arm = r - 0.5 * g.overlap;
-      const Vec3 v = body.point_velocity(id, body.element_arm(id) + arm * g.normal);
-      const ContactForce f =
-          model(g, PairKinematics{-v, -body.clump_angular_velocity[body.element_owner[e]]}, params, dt, out.history[e]);
-      out.force[e] = f.force_on_i;
-      out.torque[e] = arm * g.normal.cross(f.force_on_i) + f.couple_on_i;
-    }
+    for (std::size_t e = begin; e < end; ++e)
+      wall_contact(model, body, wall, params, dt, e, out.force[e], out.torque[e], out.history[e]);
   });
 }
 
