@@ -211,8 +211,10 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
   const int repeats = std::max(1, o.repeats);
   bool stated_sigma = true;
   for (const auto& c : cases) stated_sigma = stated_sigma && c.sigma > 0.0;
-  if (repeats < 2 && !stated_sigma)
-    throw ScenarioError("--repeats: with no sigma_slope_angle_deg column the scatter must be measured: use >= 2");
+  (void)stated_sigma;
+  // The baseline always runs at least two seeds per case: the model's own
+  // scatter enters every comparison, whatever the measured data state.
+  const int baseline_repeats = std::max(2, repeats);
 
   // Every run the diagnosis needs: case x value x repeat, baseline first.
   const CollapseScenario base = resolve_collapse_scenario(o.scenario, o.preset, o.overrides);
@@ -238,7 +240,7 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
     jobs.push_back(std::move(j));
   };
   for (const auto& c : cases)
-    for (int r = 0; r < repeats; ++r) add(job_for(c, "", "", r));
+    for (int r = 0; r < baseline_repeats; ++r) add(job_for(c, "", "", r));
   for (const auto& cand : candidates)
     for (double v : cand.grid)
       for (const auto& c : cases)
@@ -261,11 +263,11 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
   auto angle_of = [&](std::size_t job) { return results[job]["slope_angle_fit_deg"].get<double>(); };
 
   auto void_of = [&](std::size_t job) { return results[job]["initial_void_ratio"].get<double>(); };
-  // Mean over a case's repeats starting at job `first`.
-  auto mean_of = [&](std::size_t first, auto value) {
+  // Mean over `count` repeats starting at job `first`.
+  auto mean_of = [&](std::size_t first, auto value, int count) {
     double sum = 0.0;
-    for (int r = 0; r < repeats; ++r) sum += value(first + static_cast<std::size_t>(r));
-    return sum / repeats;
+    for (int r = 0; r < count; ++r) sum += value(first + static_cast<std::size_t>(r));
+    return sum / count;
   };
 
   // Baseline: mean per case over repeats, and the pooled seed-to-seed scatter of
@@ -275,14 +277,14 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
   double ss = 0.0, ss_void = 0.0;
   std::size_t ss_dof = 0;
   for (std::size_t c = 0; c < n; ++c) {
-    const std::size_t first = c * static_cast<std::size_t>(repeats);
-    base_mean[c] = mean_of(first, angle_of);
-    base_void[c] = mean_of(first, void_of);
-    for (int r = 0; r < repeats; ++r) {
+    const std::size_t first = c * static_cast<std::size_t>(baseline_repeats);
+    base_mean[c] = mean_of(first, angle_of, baseline_repeats);
+    base_void[c] = mean_of(first, void_of, baseline_repeats);
+    for (int r = 0; r < baseline_repeats; ++r) {
       ss += std::pow(angle_of(first + r) - base_mean[c], 2);
       ss_void += std::pow(void_of(first + r) - base_void[c], 2);
     }
-    ss_dof += static_cast<std::size_t>(repeats - 1);
+    ss_dof += static_cast<std::size_t>(baseline_repeats - 1);
     base_residual[c] = cases[c].angle - base_mean[c];
   }
   const double scatter = ss_dof ? std::sqrt(ss / static_cast<double>(ss_dof)) : 0.0;
@@ -347,7 +349,7 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
   std::string cause = "none";
   double best_gain = 1.0;
   nlohmann::json chosen;
-  std::size_t job = n * static_cast<std::size_t>(repeats);
+  std::size_t job = n * static_cast<std::size_t>(baseline_repeats);
   if (!common.quiet) std::printf("\ncandidates (95%% interval from the chi2 profile; held-out = leave-one-out):\n");
   for (const auto& cand : candidates) {
     std::vector<CaseResponse> responses(n);
@@ -357,8 +359,8 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
     }
     for (std::size_t g = 0; g < cand.grid.size(); ++g)
       for (std::size_t c = 0; c < n; ++c) {
-        responses[c].obs[0].simulated.push_back(mean_of(job, angle_of));
-        if (cases[c].has_void_ratio()) responses[c].obs[1].simulated.push_back(mean_of(job, void_of));
+        responses[c].obs[0].simulated.push_back(mean_of(job, angle_of, repeats));
+        if (cases[c].has_void_ratio()) responses[c].obs[1].simulated.push_back(mean_of(job, void_of, repeats));
         job += static_cast<std::size_t>(repeats);
       }
     const ParameterFit fit = fit_parameter(cand.grid, responses, cand.log_scale, cand.discrete);
@@ -407,15 +409,20 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
   if (cause != "none") {
     report["fitted"] = {{chosen["key"].get<std::string>(), chosen["fitted"]}};
     report["fitted_interval"] = {{chosen["key"].get<std::string>(), chosen["interval"]}};
-    report["extended_rmse_deg"] = chosen["rmse_held_out_deg"];
-    report["extended_rmse_in_sample_deg"] = chosen["rmse_in_sample_deg"];
-    report["gain"] = base_rmse / chosen["rmse_held_out_deg"].get<double>();
+    // The gain is the fit's (RMSE before over after, at the fitted value); the
+    // held-out figures, which chose the cause, are reported beside it.
+    report["extended_rmse_deg"] = chosen["rmse_in_sample_deg"];
+    report["held_out_rmse_deg"] = chosen["rmse_held_out_deg"];
+    report["gain"] = base_rmse / std::max(chosen["rmse_in_sample_deg"].get<double>(), 1e-9);
+    report["held_out_gain"] = chosen["held_out_gain"];
     for (std::size_t c = 0; c < n; ++c) report["cases"][c]["extended_deg"] = chosen["predicted_deg"][c];
   } else {
     report["fitted"] = nlohmann::json::object();
     report["fitted_interval"] = nlohmann::json::object();
     report["extended_rmse_deg"] = base_rmse;
+    report["held_out_rmse_deg"] = base_rmse;
     report["gain"] = 1.0;
+    report["held_out_gain"] = 1.0;
   }
   write_file_atomically(o.out / "REPORT.json", [&](std::ostream& out) { out << report.dump(2) << "\n"; });
   if (!o.json.empty()) write_file_atomically(o.json, [&](std::ostream& out) { out << report.dump(2) << "\n"; });
@@ -425,10 +432,13 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
       std::printf("\ncause: none: no candidate explains the misfit better than the noise%s\n",
                   significant ? "" : " (and the baseline misfit itself is not significant)");
     else
-      std::printf("\ncause: %s (%s) = %.4g, 95%% interval [%.4g, %.4g]; RMSE %.2f -> %.2f deg held-out (gain %.2f)\n",
-                  cause.c_str(), chosen["key"].get<std::string>().c_str(), chosen["fitted"].get<double>(),
-                  chosen["interval"][0].get<double>(), chosen["interval"][1].get<double>(), base_rmse,
-                  chosen["rmse_held_out_deg"].get<double>(), report["gain"].get<double>());
+      std::printf(
+          "\ncause: %s (%s) = %.4g, 95%% interval [%.4g, %.4g]; RMSE %.2f -> %.2f deg (gain %.2f), "
+          "%.2f deg held out (gain %.2f)\n",
+          cause.c_str(), chosen["key"].get<std::string>().c_str(), chosen["fitted"].get<double>(),
+          chosen["interval"][0].get<double>(), chosen["interval"][1].get<double>(), base_rmse,
+          chosen["rmse_in_sample_deg"].get<double>(), report["gain"].get<double>(),
+          chosen["rmse_held_out_deg"].get<double>(), chosen["held_out_gain"].get<double>());
     std::printf("wrote %s/REPORT.json%s (%zu runs, %zu reused from the cache)\n", o.out.string().c_str(),
                 o.no_plot ? "" : " and diagnosis.png", unique_dirs.size(), reused);
   }

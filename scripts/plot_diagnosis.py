@@ -22,7 +22,8 @@ def main(out_dir):
     if report["cause"] != "none":
         key = report["cause"]
         ax.errorbar([c["extended_deg"] for c in cases], measured, yerr=sigma, fmt="s", color="#c00000",
-                    label="%s = %.3g, held-out RMSE %.2f deg" % (key, report["fitted"][key], report["extended_rmse_deg"]))
+                    label="%s = %.3g, RMSE %.2f deg (held out %.2f)" % (
+                        key, report["fitted"][key], report["extended_rmse_deg"], report["held_out_rmse_deg"]))
     for c in cases:
         ax.annotate(c["case"], (c["baseline_deg"], c["measured_deg"]), fontsize=7, xytext=(3, 3),
                     textcoords="offset points")

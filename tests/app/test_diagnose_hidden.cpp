@@ -3,7 +3,8 @@
 // drawn from a seeded range (or none, for the control), on another seed than the
 // diagnosis uses, adds noise, keeps only the CSV, and hands it to `diagnose`,
 // which must name the hidden cause, give an interval that holds the hidden value
-// without spanning the whole grid, and a gain above 2; the control must come
+// without spanning the whole grid, a gain above 2 (RMSE before over after) and
+// a held-out RMSE better than the baseline's; the control must come
 // back "none". Two cases, at Earth's and the Moon's gravity (cohesion matters
 // more where grains weigh less). 300 spheres: their seed-to-seed scatter is
 // 0.84 deg (docs/diagnosis.md). The diagnoses share one run cache, so the model
@@ -84,6 +85,9 @@ void expect_cause(const std::string& report, const std::string& key, double hidd
   const auto gain = report.find("\"gain\":");
   ASSERT_NE(gain, std::string::npos);
   EXPECT_GT(number_after(report, gain + 7), 2.0) << report;
+  const auto held_out = report.find("\"held_out_gain\":");
+  ASSERT_NE(held_out, std::string::npos);
+  EXPECT_GT(number_after(report, held_out + 16), 1.0) << report;  // also better than the baseline held out
   return;
 }
 
