@@ -13,4 +13,4 @@ for n in 3000 30000 300000; do
   PHASES=settled B2=0 bench/compare-peers.sh "$n" "$((budget / n))" "$repeats"
   files+=("$(ls -t bench/results/peers-*.jsonl | head -1)")
 done
-python3 bench/plot_scaling.py docs/benchmark-scaling.png "${files[@]}"
+/usr/bin/python3 bench/plot_scaling.py docs/benchmark-scaling.png "${files[@]}"
