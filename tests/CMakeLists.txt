@@ -18,7 +18,8 @@ set(REGOLITH_TEST_TOPICS
     test_grain_library_templates
     test_heap_profile
     test_collapse_scenario
-    test_diagnosis_fit)
+    test_diagnosis_fit
+    test_contact_terms)
 
 foreach(topic IN LISTS REGOLITH_TEST_TOPICS)
   add_executable(${topic} ${topic}.cpp)
