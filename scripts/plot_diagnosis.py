@@ -28,14 +28,14 @@ def main(out_dir):
         ax.annotate(c["case"], (c["baseline_deg"], c["measured_deg"]), fontsize=7, xytext=(3, 3),
                     textcoords="offset points")
     values = measured + [c["baseline_deg"] for c in cases] + [c.get("extended_deg", c["baseline_deg"]) for c in cases]
-    lo, hi = min(values) - 3, max(values) + 3
+    lo, hi = min(values) - 5, max(values) + 5
     ax.plot([lo, hi], [lo, hi], "k:", linewidth=1, label="simulated = measured")
     ax.set_xlim(lo, hi)
     ax.set_ylim(lo, hi)
     ax.set_xlabel("simulated slope angle (deg)")
     ax.set_ylabel("measured slope angle (deg)")
     ax.set_title("cause: %s" % report["cause"])
-    ax.legend(fontsize=7, loc="upper left")
+    ax.legend(fontsize=7, loc="lower right")
     save(fig, os.path.join(out_dir, "diagnosis.png"))
 
 
