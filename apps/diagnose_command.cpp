@@ -209,9 +209,6 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
     std::sort(it->grid.begin(), it->grid.end());
   }
   const int repeats = std::max(1, o.repeats);
-  bool stated_sigma = true;
-  for (const auto& c : cases) stated_sigma = stated_sigma && c.sigma > 0.0;
-  (void)stated_sigma;
   // The baseline always runs at least two seeds per case: the model's own
   // scatter enters every comparison, whatever the measured data state.
   const int baseline_repeats = std::max(2, repeats);
