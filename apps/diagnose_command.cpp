@@ -205,7 +205,14 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
     if (it == candidates.end()) throw ScenarioError("--grid: '" + g + "' names no chosen candidate's key");
     it->grid.clear();
     std::istringstream s(g.substr(eq + 1));
-    for (std::string v; std::getline(s, v, ',');) it->grid.push_back(std::stod(v));
+    for (std::string v; std::getline(s, v, ',');) {
+      try {
+        it->grid.push_back(std::stod(v));
+      } catch (const std::exception&) {
+        throw ScenarioError("--grid " + it->key + ": '" + v + "' is not a number");
+      }
+    }
+    if (it->grid.empty()) throw ScenarioError("--grid " + it->key + ": no values");
     std::sort(it->grid.begin(), it->grid.end());
   }
   const int repeats = std::max(1, o.repeats);
