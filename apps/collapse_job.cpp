@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 
 namespace regolith {
 namespace {
@@ -78,6 +79,16 @@ nlohmann::json parameters_json(const CollapseScenario& s) {
       p[key] = std::stod(value);
   }
   return p;
+}
+
+std::optional<nlohmann::json> finished_result(const CollapseJob& job) {
+  const auto file = job.out / "RESULT.json";
+  if (!std::filesystem::exists(file)) return std::nullopt;
+  std::ifstream in(file);
+  nlohmann::json result = nlohmann::json::parse(in, nullptr, false);
+  if (result.is_discarded() || result.value("parameters", nlohmann::json()) != parameters_json(job.scenario))
+    return std::nullopt;
+  return result;
 }
 
 CollapseScenario scenario_of_run(const std::filesystem::path& dir) {

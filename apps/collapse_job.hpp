@@ -9,6 +9,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace regolith {
@@ -26,6 +27,10 @@ struct CollapseJob {
 
 /// Throws ScenarioError / SetupError / std::runtime_error with a message naming the key or file.
 nlohmann::json run_collapse_job(const CollapseJob& job);
+
+/// The RESULT.json of a finished run of exactly this job's scenario in job.out,
+/// if there is one (what sweeps and diagnoses reuse instead of running again).
+std::optional<nlohmann::json> finished_result(const CollapseJob& job);
 
 /// The scenario of a run directory (its scenario.toml), for --resume.
 CollapseScenario scenario_of_run(const std::filesystem::path& dir);

@@ -138,11 +138,6 @@ std::string hash_name(const std::string& text) {
   return buf;
 }
 
-nlohmann::json read_json(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
-}
-
 // Runs (or reuses) every job, several at once; results in job order.
 std::vector<nlohmann::json> run_all(std::vector<CollapseJob>& jobs, int cores, int concurrent, bool quiet,
                                     std::size_t& reused) {
@@ -156,10 +151,8 @@ std::vector<nlohmann::json> run_all(std::vector<CollapseJob>& jobs, int cores, i
       CollapseJob& job = jobs[k];
       job.threads = threads_each;
       try {
-        const auto done = job.out / "RESULT.json";
-        if (std::filesystem::exists(done) &&
-            read_json(done).value("parameters", nlohmann::json()) == parameters_json(job.scenario)) {
-          results[k] = read_json(done);
+        if (auto done = finished_result(job)) {
+          results[k] = std::move(*done);
           ++cached;
         } else {
           results[k] = run_collapse_job(job);

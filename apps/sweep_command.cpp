@@ -12,7 +12,6 @@
 
 #include <atomic>
 #include <cstdio>
-#include <fstream>
 #include <mutex>
 #include <thread>
 
@@ -48,11 +47,6 @@ std::string point_name(const std::vector<std::pair<std::string, std::string>>& p
   for (char& c : name)
     if (c == '/' || c == ' ' || c == '"' || c == '\'') c = '_';
   return name;
-}
-
-nlohmann::json read_json(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  return nlohmann::json::parse(in);
 }
 
 }  // namespace
@@ -103,12 +97,10 @@ int sweep_command(const SweepOptions& o, const CommonOptions& common) {
     for (std::size_t k; (k = next.fetch_add(1)) < jobs.size();) {
       CollapseJob& job = jobs[k];
       job.threads = threads_each;
-      const auto done = job.out / "RESULT.json";
       std::string how = "ran";
       try {
-        if (std::filesystem::exists(done) &&
-            read_json(done).value("parameters", nlohmann::json()) == parameters_json(job.scenario)) {
-          results[k] = read_json(done);
+        if (auto done = finished_result(job)) {
+          results[k] = std::move(*done);
           how = "done before, skipped";
         } else {
           job.resume =

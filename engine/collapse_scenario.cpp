@@ -49,8 +49,9 @@ const std::map<std::string, std::set<std::string>>& allowed_keys() {
       {"",
        {"grains", "elements", "library", "size_scale", "seed", "gravity", "density", "time_step", "max_time", "contact",
         "specimen", "floor", "settle", "rest", "output", "neighbor"}},
-      {"contact", {"model", "kn", "kt", "cn", "ct", "friction_deg", "restitution", "rolling_friction", "cohesion",
-                   "stiffness_scale"}},
+      {"contact",
+       {"model", "kn", "kt", "cn", "ct", "friction_deg", "restitution", "rolling_friction", "cohesion",
+        "stiffness_scale"}},
       {"specimen", {"width", "height", "depth", "solid_fraction"}},
       {"floor", {"kind", "length"}},
       {"settle", {"kinetic_energy", "max_time"}},
@@ -106,14 +107,7 @@ CollapseScenario load_collapse_scenario(const std::filesystem::path& file, const
   // Errors name the file unless no file was given.
   const KeyContext& ctx = file.empty() ? set_ctx : file_ctx;
 
-  for (const auto& [table, keys] : allowed_keys()) {
-    if (table.empty()) {
-      check_keys(ctx, root, "", keys);
-    } else if (const toml::node* n = root.get(table)) {
-      if (!n->is_table()) ctx.fail(table, "must be a table");
-      check_keys(ctx, *n->as_table(), table + ".", keys);
-    }
-  }
+  check_tables(ctx, root, allowed_keys());
 
   CollapseScenario s;
   s.preset = preset;

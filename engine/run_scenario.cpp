@@ -80,14 +80,7 @@ RunScenario load_run_scenario(const std::filesystem::path& file, const std::vect
   toml::table root = parse_scenario_file(file);
   for (const auto& o : overrides) apply_override(Context{"--set"}, root, o);
 
-  for (const auto& [table, keys] : allowed_keys()) {
-    if (table.empty()) {
-      check_keys(ctx, root, "", keys);
-    } else if (const toml::node* n = root.get(table)) {
-      if (!n->is_table()) ctx.fail(table, "must be a table");
-      check_keys(ctx, *n->as_table(), table + ".", keys);
-    }
-  }
+  check_tables(ctx, root, allowed_keys());
 
   RunScenario s;
   s.file = file;

@@ -28,6 +28,18 @@ void check_keys(const KeyContext& ctx, const toml::table& table, const std::stri
   }
 }
 
+void check_tables(const KeyContext& ctx, const toml::table& root,
+                  const std::map<std::string, std::set<std::string>>& allowed) {
+  for (const auto& [table, keys] : allowed) {
+    if (table.empty()) {
+      check_keys(ctx, root, "", keys);
+    } else if (const toml::node* n = root.get(table)) {
+      if (!n->is_table()) ctx.fail(table, "must be a table");
+      check_keys(ctx, *n->as_table(), table + ".", keys);
+    }
+  }
+}
+
 double key_number(const KeyContext& ctx, const toml::node& node, const std::string& key) {
   if (auto v = node.value<double>()) {
     if (!std::isfinite(*v)) ctx.fail(key, "must be a finite number");

@@ -11,6 +11,7 @@
 #include <toml++/toml.h>
 
 #include <filesystem>
+#include <map>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -27,6 +28,10 @@ struct KeyContext {
 /// Fails on any key of `table` not in `allowed`, listing the allowed ones.
 void check_keys(const KeyContext& ctx, const toml::table& table, const std::string& prefix,
                 const std::set<std::string>& allowed);
+
+/// check_keys on the root ("" in `allowed`) and on every sub-table named in `allowed`.
+void check_tables(const KeyContext& ctx, const toml::table& root,
+                  const std::map<std::string, std::set<std::string>>& allowed);
 
 double key_number(const KeyContext& ctx, const toml::node& node, const std::string& key);
 double key_positive(const KeyContext& ctx, const toml::node& node, const std::string& key);
