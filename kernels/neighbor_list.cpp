@@ -91,6 +91,15 @@ void bin_elements(const NeighborInput& in, const PeriodicBox& box, double min_ce
   grid.sorted.resize(n);
   std::vector<std::uint32_t> fill(grid.cell_start.begin(), grid.cell_start.end() - 1);
   for (std::size_t e = 0; e < n; ++e) grid.sorted[fill[grid.cell_of[e]]++] = static_cast<ElementId>(e);
+  grid.sorted_position.resize(n);
+  grid.sorted_radius.resize(n);
+  grid.sorted_owner.resize(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    const ElementId e = grid.sorted[s];
+    grid.sorted_position[s] = in.position[e] - box.offset(grid.wrap[e]);
+    grid.sorted_radius[s] = in.radius[e];
+    grid.sorted_owner[s] = in.owner[e];
+  }
 }
 
 void build_contact_list(const Executor& exec, const NeighborInput& in, const PeriodicBox& box, double skin,
@@ -120,6 +129,7 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
       const std::array<int, 3> c{cx, cy, cz};
       const Vec3 xi = in.position[i] - box.offset(grid.wrap[i]);
       const ClumpId owner_i = in.owner[i];
+      const double radius_i = in.radius[i];
       const std::size_t row_begin = out.size();
       for (int oz = -grid.reach[2]; oz <= grid.reach[2]; ++oz)
         for (int oy = -grid.reach[1]; oy <= grid.reach[1]; ++oy)
@@ -145,11 +155,16 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
             const std::size_t id =
                 (static_cast<std::size_t>(cell[2]) * grid.dims[1] + cell[1]) * grid.dims[0] + cell[0];
             const Vec3 image_shift = box.offset(shift);
-            for (std::uint32_t s = grid.cell_start[id]; s < grid.cell_start[id + 1]; ++s) {
+            // A cell's elements are in id order: start past those with j <= i.
+            const auto cell_begin = grid.sorted.begin() + grid.cell_start[id];
+            const auto cell_end = grid.sorted.begin() + grid.cell_start[id + 1];
+            const auto first_after = std::upper_bound(cell_begin, cell_end, static_cast<ElementId>(i));
+            for (auto s = static_cast<std::size_t>(first_after - grid.sorted.begin());
+                 s < grid.cell_start[id + 1]; ++s) {
               const ElementId j = grid.sorted[s];
-              if (j <= i || in.owner[j] == owner_i) continue;
-              const Vec3 xj = in.position[j] - box.offset(grid.wrap[j]) + image_shift;
-              const double reach = in.radius[i] + in.radius[j] + skin;
+              if (grid.sorted_owner[s] == owner_i) continue;
+              const Vec3 xj = grid.sorted_position[s] + image_shift;
+              const double reach = radius_i + grid.sorted_radius[s] + skin;
               if ((xj - xi).squaredNorm() >= reach * reach) continue;
               // Offset applied to the stored (not wrapped) positions, and the
               // same shift in unwrapped coordinates as the history key.

@@ -32,6 +32,11 @@ struct CellGrid {
   std::vector<Image> wrap;                // per element: periods subtracted to bin it
   std::vector<std::uint32_t> cell_start;  // per cell + 1
   std::vector<ElementId> sorted;          // element ids, by cell then id
+  // Copies in `sorted` order, so the candidate search reads each cell's
+  // elements contiguously instead of gathering them by id.
+  std::vector<Vec3> sorted_position;  // wrapped into the box
+  std::vector<double> sorted_radius;
+  std::vector<ClumpId> sorted_owner;
 };
 
 /// Bins elements into cells no smaller than min_cell_size.
