@@ -267,25 +267,31 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
     return sum / count;
   };
 
+  // Pooled seed-to-seed standard deviation of an observable over `groups`
+  // consecutive groups of `count` repeats from job `first` (0 with one repeat).
+  auto pooled_scatter = [&](std::size_t first, std::size_t groups, int count, auto value) {
+    double ss = 0.0;
+    for (std::size_t g = 0; g < groups; ++g) {
+      const std::size_t start = first + g * static_cast<std::size_t>(count);
+      const double mean = mean_of(start, value, count);
+      for (int r = 0; r < count; ++r) ss += std::pow(value(start + static_cast<std::size_t>(r)) - mean, 2);
+    }
+    const std::size_t dof = groups * static_cast<std::size_t>(count - 1);
+    return dof ? std::sqrt(ss / static_cast<double>(dof)) : 0.0;
+  };
+
   // Baseline: mean per case over repeats, and the pooled seed-to-seed scatter of
   // each observable.
   const std::size_t n = cases.size();
   std::vector<double> base_mean(n), base_residual(n), base_void(n);
-  double ss = 0.0, ss_void = 0.0;
-  std::size_t ss_dof = 0;
   for (std::size_t c = 0; c < n; ++c) {
     const std::size_t first = c * static_cast<std::size_t>(baseline_repeats);
     base_mean[c] = mean_of(first, angle_of, baseline_repeats);
     base_void[c] = mean_of(first, void_of, baseline_repeats);
-    for (int r = 0; r < baseline_repeats; ++r) {
-      ss += std::pow(angle_of(first + r) - base_mean[c], 2);
-      ss_void += std::pow(void_of(first + r) - base_void[c], 2);
-    }
-    ss_dof += static_cast<std::size_t>(baseline_repeats - 1);
     base_residual[c] = cases[c].angle - base_mean[c];
   }
-  const double scatter = ss_dof ? std::sqrt(ss / static_cast<double>(ss_dof)) : 0.0;
-  const double scatter_void = ss_dof ? std::sqrt(ss_void / static_cast<double>(ss_dof)) : 0.0;
+  const double scatter = pooled_scatter(0, n, baseline_repeats, angle_of);
+  const double scatter_void = pooled_scatter(0, n, baseline_repeats, void_of);
   std::vector<double> sigma(n), sigma_void(n);
   double chi2_base = 0.0;
   std::size_t observations = 0;
@@ -354,13 +360,24 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
       responses[c].obs.push_back({cases[c].angle, sigma[c], {}});
       if (cases[c].has_void_ratio()) responses[c].obs.push_back({cases[c].void_ratio, sigma_void[c], {}});
     }
+    // An extension can make runs scatter more than the baseline's (cohesive
+    // heaps fail in blocks): with repeats, that scatter, pooled over the grid,
+    // widens the interval. The fit itself keeps the baseline's weights, so that
+    // its chi2 compares with the baseline's.
+    const std::size_t groups = cand.grid.size() * n;
+    const double cand_scatter = pooled_scatter(job, groups, repeats, angle_of);
+    double interval_scale = 1.0;
+    for (std::size_t c = 0; c < n; ++c) {
+      const double wider = std::sqrt(std::pow(cases[c].sigma, 2) + std::pow(cand_scatter, 2) / repeats);
+      interval_scale = std::max(interval_scale, std::pow(wider / sigma[c], 2));
+    }
     for (std::size_t g = 0; g < cand.grid.size(); ++g)
       for (std::size_t c = 0; c < n; ++c) {
         responses[c].obs[0].simulated.push_back(mean_of(job, angle_of, repeats));
         if (cases[c].has_void_ratio()) responses[c].obs[1].simulated.push_back(mean_of(job, void_of, repeats));
         job += static_cast<std::size_t>(repeats);
       }
-    const ParameterFit fit = fit_parameter(cand.grid, responses, cand.log_scale, cand.discrete);
+    const ParameterFit fit = fit_parameter(cand.grid, responses, cand.log_scale, cand.discrete, interval_scale);
     // Does the candidate's effect follow the residual pattern across cases?
     std::vector<double> effect(n);
     double dot = 0, ne = 0, nr = 0;
@@ -382,6 +399,8 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
                       {"interval_open_low", fit.low <= cand.grid.front()},
                       {"interval_open_high", fit.high >= cand.grid.back()},
                       {"chi2", fit.chi2},
+                      {"run_scatter_deg", repeats > 1 ? nlohmann::json(cand_scatter) : nlohmann::json()},
+                      {"interval_scale", interval_scale},
                       {"rmse_in_sample_deg", fit.rmse_in_sample},
                       {"rmse_held_out_deg", fit.rmse_held_out},
                       {"held_out_gain", held_gain},

@@ -80,7 +80,7 @@ double rmse(const std::vector<double>& r) {
 }
 
 ParameterFit fit_parameter(const std::vector<double>& grid, const std::vector<CaseResponse>& cases, bool log_scale,
-                           bool discrete) {
+                           bool discrete, double interval_scale) {
   ParameterFit f;
   const std::vector<double> trials = trial_values(grid, log_scale, discrete);
   const std::size_t none = cases.size();
@@ -93,7 +93,7 @@ ParameterFit fit_parameter(const std::vector<double>& grid, const std::vector<Ca
   std::size_t observations = 0;
   for (const auto& c : cases) observations += c.obs.size();
   const double dof = std::max(1.0, static_cast<double>(observations) - 1.0);
-  const double scale = std::max(1.0, best.chi2 / dof);
+  const double scale = std::max({1.0, best.chi2 / dof, interval_scale});
   f.low = std::numeric_limits<double>::infinity();
   f.high = -f.low;
   for (std::size_t k = 0; k < trials.size(); ++k)

@@ -35,8 +35,11 @@ struct ParameterFit {
 
 /// `grid` ascending; `log_scale` interpolates in log(parameter) (the grid's first
 /// value may be 0, interpolated linearly to the next); `discrete` fits only grid values.
+/// `interval_scale` (>= 1) widens the interval's chi2 threshold: the caller's
+/// ratio of the errors the interval should carry to those the fit is weighted
+/// with, squared (e.g. a candidate whose runs scatter more than the baseline's).
 ParameterFit fit_parameter(const std::vector<double>& grid, const std::vector<CaseResponse>& cases, bool log_scale,
-                           bool discrete);
+                           bool discrete, double interval_scale = 1.0);
 
 /// The 0.95 quantile of chi-square with k degrees of freedom (a table to 10, then Wilson-Hilferty).
 double chi2_quantile_95(std::size_t k);

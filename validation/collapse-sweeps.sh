@@ -3,12 +3,12 @@
 # paper). Each sweep is resumable: rerun the script and finished points are
 # skipped. Usage: validation/collapse-sweeps.sh [PART] with PART one of
 #   fig22 (600 grains, K = 1, 2, 5, 10), fig24-26 (300 grains, K = 1: friction,
-#   stiffness, restitution), fig24-k10 (300 grains, K = 10: friction),
+#   stiffness, restitution), fig24-k10 (300 grains, K = 10: friction, stiffness, restitution),
 #   floors (300 spheres on the three floors), fig27 (3000 grains, K = 1 and 10),
 # or nothing for all. Output in validation-runs/.
 set -eu
 cd "$(dirname "$0")/.."
-R=./build/release/apps/regolith
+R=${REGOLITH:-./build/release/apps/regolith}  # REGOLITH=path: another build
 OUT=validation-runs
 part=${1:-all}
 run() { [ "$part" = all ] || [ "$part" = "$1" ]; }
@@ -20,10 +20,18 @@ if run fig24-26; then
     --out $OUT/fig25-k1
   $R sweep --preset paper --set grains=300 --set elements=1 --set time_step=0 --vary contact.restitution=0.1,0.5,0.9 --out $OUT/fig26-k1
 fi
-run fig24-k10 && $R sweep --preset paper --set grains=300 --set elements=10 --vary contact.friction_deg=5,15,27,40 \
-  --jobs 1 --checkpoint-every 0.05 --out $OUT/fig24-k10
+if run fig24-k10; then
+  $R sweep --preset paper --set grains=300 --set elements=10 --vary contact.friction_deg=5,15,27,40 \
+    --jobs 1 --checkpoint-every 0.05 --out $OUT/fig24-k10
+  $R sweep --preset paper --set grains=300 --set elements=10 --set time_step=0 \
+    --vary contact.stiffness_scale=0.1,1,10 --jobs 1 --checkpoint-every 0.05 --out $OUT/fig25-k10
+  $R sweep --preset paper --set grains=300 --set elements=10 --set time_step=0 \
+    --vary contact.restitution=0.1,0.5,0.9 --jobs 1 --checkpoint-every 0.05 --out $OUT/fig26-k10
+fi
 run floors && $R sweep --preset paper --set grains=300 --set elements=1 --vary floor.kind=column,smooth,full \
   --vary specimen.depth=0.2e-3,0.4e-3 --out $OUT/floors-k1
-run fig27 && $R sweep --preset paper --set grains=3000 --vary elements=1,10 --jobs 1 --checkpoint-every 0.02 \
-  --out $OUT/fig27-3000
+# The 3,000-grain heap runs out beyond the default floor (4 x the column's
+# width, 8.9 mm): a 20 mm floor keeps its toe on it.
+run fig27 && $R sweep --preset paper --set grains=3000 --set floor.length=20e-3 --vary elements=1,10 --jobs 1 \
+  --checkpoint-every 0.02 --out $OUT/fig27-3000
 exit 0

@@ -5,23 +5,32 @@
 // which must name the hidden cause, give an interval that holds the hidden value
 // without spanning the whole grid, a gain above 2 (RMSE before over after) and
 // a held-out RMSE better than the baseline's; the control must come
-// back "none". Two cases, at Earth's and the Moon's gravity (cohesion matters
-// more where grains weigh less). 300 spheres: their seed-to-seed scatter is
-// 0.84 deg (docs/diagnosis.md). The diagnoses share one run cache, so the model
-// runs are made once for all four tests. Label `diagnosis` (tens of minutes).
+// back "none". Two cases, at Earth's and the Moon's gravity; for cohesion, which
+// matters more where grains weigh less, four: both gravities at two grain sizes
+// (the Bond number w/(rho g d^2) spans a factor 24), with two repeats per grid
+// point so the diagnosis measures the cohesive runs' own scatter. 300 spheres:
+// their seed-to-seed scatter is 0.84 deg (docs/diagnosis.md). The diagnoses
+// share one run cache, so runs common to several tests are made once. Label
+// `diagnosis` (tens of minutes).
 #include "cli_support.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <random>
+#include <string>
+#include <vector>
 
 using namespace regolith::test;
 
 namespace {
 
 const std::string kBase = "--set grains=300 --set elements=1 --set rest.min_time=0.3 --set max_time=1.0";
-const char* kGravities[] = {"9.81", "1.62"};
+struct Condition {
+  std::string gravity, size_scale;
+};
+const std::vector<Condition> kTwoGravities = {{"9.81", "1"}, {"1.62", "1"}};
+const std::vector<Condition> kGravitiesAndSizes = {{"9.81", "1"}, {"1.62", "1"}, {"9.81", "2"}, {"1.62", "2"}};
 
 struct Truth {
   double angle, void_ratio;
@@ -41,29 +50,34 @@ Truth run_truth(const std::string& sets, const fs::path& dir) {
 // Measured data with the hidden setting (e.g. "--set contact.cohesion=1e-4"),
 // noise of 0.5 deg and 0.01 in void ratio. The stated sigmas, 1.0 deg and 0.02,
 // also cover the seed-to-seed scatter of the model (0.84 deg over 15 seeds).
-fs::path make_measured(const fs::path& dir, const std::string& hidden, std::mt19937_64& rng) {
+fs::path make_measured(const fs::path& dir, const std::string& hidden, std::mt19937_64& rng,
+                       const std::vector<Condition>& conditions = kTwoGravities) {
   std::normal_distribution<double> angle_noise(0.0, 0.5), void_noise(0.0, 0.01);
   const fs::path csv = dir / "measured.csv";
   std::ofstream out(csv);
-  out << "case,gravity,slope_angle_deg,sigma_slope_angle_deg,initial_void_ratio,sigma_initial_void_ratio\n";
-  for (const char* g : kGravities) {
-    const fs::path truth_dir = dir / ("truth-g" + std::string(g));
-    const Truth t = run_truth("--set gravity=" + std::string(g) + " --set seed=1001 " + hidden, truth_dir);
+  out << "case,gravity,size_scale,slope_angle_deg,sigma_slope_angle_deg,initial_void_ratio,sigma_initial_void_"
+         "ratio\n";
+  for (const Condition& c : conditions) {
+    const std::string name = "g" + c.gravity + "-x" + c.size_scale;
+    const fs::path truth_dir = dir / ("truth-" + name);
+    const Truth t = run_truth(
+        "--set gravity=" + c.gravity + " --set size_scale=" + c.size_scale + " --set seed=1001 " + hidden, truth_dir);
     fs::remove_all(truth_dir);  // no trace of the truth is left for the diagnosis
-    out << "g" << g << "," << g << "," << t.angle + angle_noise(rng) << ",1.0," << t.void_ratio + void_noise(rng)
-        << ",0.02\n";
+    out << name << "," << c.gravity << "," << c.size_scale << "," << t.angle + angle_noise(rng) << ",1.0,"
+        << t.void_ratio + void_noise(rng) << ",0.02\n";
   }
   out.close();
   EXPECT_TRUE(out) << "could not write " << csv;
   return csv;
 }
 
-std::string diagnose(const fs::path& csv, const fs::path& report) {
+std::string diagnose(const fs::path& csv, const fs::path& report, int repeats = 1) {
   const fs::path cache = fs::temp_directory_path() / "regolith-diagnose-hidden-cache";
   const auto r =
       run("diagnose " + csv.string() + " --quiet --no-plot --threads 2 --jobs 2 " + kBase +
-          " --candidates rolling,cohesion,shape --repeats 1 --grid contact.rolling_friction=0,0.05,0.1,0.2,0.3"
-          " --grid contact.cohesion=0,3e-5,6e-5,1e-4,2e-4,3e-4 --grid elements=1,10 --out " +
+          " --candidates rolling,cohesion,shape --repeats " + std::to_string(repeats) +
+          " --grid contact.rolling_friction=0,0.05,0.1,0.2,0.3"
+          " --grid contact.cohesion=0,3e-5,6e-5,1e-4,1.5e-4,2e-4,3e-4 --grid elements=1,10 --out " +
           cache.string() + " --json " + report.string());
   EXPECT_EQ(r.status, 0) << r.output;
   return read_text(report);
@@ -109,8 +123,9 @@ TEST(DiagnoseHidden, FindsHiddenCohesion) {
   std::mt19937_64 rng(22);
   const double hidden = std::exp(std::uniform_real_distribution<double>(std::log(5e-5), std::log(2e-4))(rng));
   const fs::path dir = scratch("diagnose-cohesion");
-  const auto report =
-      diagnose(make_measured(dir, "--set contact.cohesion=" + std::to_string(hidden), rng), dir / "REPORT.json");
+  const auto report = diagnose(
+      make_measured(dir, "--set contact.cohesion=" + std::to_string(hidden), rng, kGravitiesAndSizes),
+      dir / "REPORT.json", 2);
   expect_cause(report, "contact.cohesion", hidden);
   const auto interval = report.find("\"fitted_interval\"");
   const auto open = report.find('[', interval);
