@@ -163,6 +163,7 @@ void Simulation::initialize() {
   wall_force_.assign(walls_.size() * n, Vec3::Zero());
   wall_torque_.assign(walls_.size() * n, Vec3::Zero());
   wall_history_.assign(walls_.size() * n, ContactHistory{});
+  wall_slot_live_.assign(walls_.size() * n, 0);
   wall_active_.assign(walls_.size(), 1);
   initialized_ = true;
   rebuild_contacts();
@@ -226,6 +227,7 @@ void Simulation::update_wall_activity() {
     const bool active = walls_[w].active(time_);
     if (!active && wall_active_[w]) {
       std::fill_n(wall_history_.begin() + static_cast<std::ptrdiff_t>(w * n), n, ContactHistory{});
+      std::fill_n(wall_slot_live_.begin() + static_cast<std::ptrdiff_t>(w * n), n, 1);
     }
     wall_active_[w] = active ? 1 : 0;
   }
@@ -244,6 +246,7 @@ void Simulation::compute_contact_forces(double elapsed) {
                       WallSlots{std::span(wall_force_).subspan(at, n), std::span(wall_torque_).subspan(at, n),
                                 std::span(wall_history_).subspan(at, n)});
   }
+  std::fill(wall_slot_live_.begin(), wall_slot_live_.end(), 1);
 }
 
 void Simulation::compute_forces(double elapsed) {
@@ -277,10 +280,16 @@ bool Simulation::finish_step(double dt) {
         // The wall pass in place: element e against each active wall, its slots
         // written as wall_force_pass would, and added in wall order as
         // reduce_to_elements would.
+        // A slot known to be zero, of an element still apart from its wall, is
+        // left alone: adding its zeros would not change f or t (they start at
+        // +0 and so never hold -0), and rewriting them costs memory traffic.
         for (std::size_t k = 0; k < count; ++k) {
           const std::size_t slot = on[k] * n + e;
-          wall_contact(model, body, walls_[on[k]], params_.contact, dt, e, wall_force_[slot], wall_torque_[slot],
-                       wall_history_[slot]);
+          ContactGeometry g;
+          if (!wall_slot_live_[slot] && !walls_[on[k]].touch(body.element_position[e], body.element_radius[e], g))
+            continue;
+          wall_slot_live_[slot] = wall_contact(model, body, walls_[on[k]], params_.contact, dt, e, wall_force_[slot],
+                                               wall_torque_[slot], wall_history_[slot]);
           f += wall_force_[slot];
           t += wall_torque_[slot];
         }
@@ -316,6 +325,7 @@ void Simulation::step(std::size_t count) {
                           WallSlots{std::span(wall_force_).subspan(at, n), std::span(wall_torque_).subspan(at, n),
                                     std::span(wall_history_).subspan(at, n)});
       }
+      std::fill(wall_slot_live_.begin(), wall_slot_live_.end(), 1);
       reduce_to_clumps_fused(exec_, contacts_, WallForces{wall_force_, wall_torque_, wall_active_}, elements_.position,
                              clumps_.position, ClumpRanges{clumps_.first_element, clumps_.element_count},
                              elements_.force, elements_.torque, clumps_.force, clumps_.torque,
@@ -387,6 +397,7 @@ void Simulation::restore_dynamic_state(DynamicState s) {
   wall_force_ = std::move(s.wall_force);
   wall_torque_ = std::move(s.wall_torque);
   wall_history_ = std::move(s.wall_history);
+  wall_slot_live_.assign(wall_history_.size(), 1);
   wall_active_ = std::move(s.wall_active);
   for (std::size_t w = 0; w < walls_.size(); ++w) walls_[w].remove_at = s.wall_remove_at[w];
 }

@@ -140,6 +140,10 @@ class Simulation {
 
   std::vector<Vec3> wall_force_, wall_torque_;
   std::vector<ContactHistory> wall_history_;
+  // Per wall slot: 0 when the slot is known to be zero (the element was apart
+  // from the wall at its last evaluation), so the fused pass neither rewrites
+  // nor adds it. Conservatively 1 after any path that does not keep it.
+  std::vector<std::uint8_t> wall_slot_live_;
   std::vector<std::uint8_t> wall_active_;
 
   StabilityLimit stability_;

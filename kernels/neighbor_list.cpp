@@ -131,9 +131,27 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
       const ClumpId owner_i = in.owner[i];
       const double radius_i = in.radius[i];
       const std::size_t row_begin = out.size();
-      for (int oz = -grid.reach[2]; oz <= grid.reach[2]; ++oz)
-        for (int oy = -grid.reach[1]; oy <= grid.reach[1]; ++oy)
+      // Distance from xi to the neighbour cell at offset o along axis a: a lower
+      // bound for any element binned there (elements clamped into an edge cell
+      // lie beyond its outer face, further still). Cells out of reach of xi are
+      // skipped without reading their elements.
+      auto gap = [&](int a, int o) {
+        if (o == 0) return 0.0;
+        const double cell_lo = grid.origin[a] + c[a] * grid.cell_size[a];
+        const double to_face = o < 0 ? xi[a] - cell_lo : cell_lo + grid.cell_size[a] - xi[a];
+        return std::max(0.0, to_face) + (std::abs(o) - 1) * grid.cell_size[a];
+      };
+      const double reach_any = radius_i + max_radius + skin;
+      for (int oz = -grid.reach[2]; oz <= grid.reach[2]; ++oz) {
+        const double gz = gap(2, oz);
+        if (gz * gz >= reach_any * reach_any) continue;
+        for (int oy = -grid.reach[1]; oy <= grid.reach[1]; ++oy) {
+          const double gy = gap(1, oy);
+          const double gyz2 = gz * gz + gy * gy;
+          if (gyz2 >= reach_any * reach_any) continue;
           for (int ox = -grid.reach[0]; ox <= grid.reach[0]; ++ox) {
+            const double gx = gap(0, ox);
+            if (gyz2 + gx * gx >= reach_any * reach_any) continue;
             const std::array<int, 3> o{ox, oy, oz};
             std::array<int, 3> cell{};
             Image shift = Image::Zero();
@@ -173,6 +191,8 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
               out.push_back({j, key, box.offset(stored_shift)});
             }
           }
+        }
+      }
       std::sort(out.begin() + static_cast<std::ptrdiff_t>(row_begin), out.end(),
                 [](const Candidate& a, const Candidate& b) { return key_less(a.second, a.key, b.second, b.key); });
       lens[i - begin] = static_cast<ContactId>(out.size() - row_begin);

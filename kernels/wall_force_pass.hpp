@@ -17,9 +17,10 @@ struct WallSlots {
   std::span<ContactHistory> history;
 };
 
-/// Element e against one wall: its force, torque and history slots.
+/// Element e against one wall: its force, torque and history slots. Returns
+/// whether it touches (false: the slots were zeroed).
 template <class Model>
-inline void wall_contact(const Model& model, const BodyView& body, const Wall& wall,
+inline bool wall_contact(const Model& model, const BodyView& body, const Wall& wall,
                          const typename Model::Params& params, double dt, std::size_t e, Vec3& force, Vec3& torque,
                          ContactHistory& history) {
   const ElementId id = static_cast<ElementId>(e);
@@ -29,7 +30,7 @@ inline void wall_contact(const Model& model, const BodyView& body, const Wall& w
     history = ContactHistory{};
     force.setZero();
     torque.setZero();
-    return;
+    return false;
   }
   g.effective_radius = r;
   const double arm = r - 0.5 * g.overlap;
@@ -38,6 +39,7 @@ inline void wall_contact(const Model& model, const BodyView& body, const Wall& w
       model(g, PairKinematics{-v, -body.clump_angular_velocity[body.element_owner[e]]}, params, dt, history);
   force = f.force_on_i;
   torque = arm * g.normal.cross(f.force_on_i) + f.couple_on_i;
+  return true;
 }
 
 template <class Model>
