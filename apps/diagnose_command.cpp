@@ -360,16 +360,19 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
       responses[c].obs.push_back({cases[c].angle, sigma[c], {}});
       if (cases[c].has_void_ratio()) responses[c].obs.push_back({cases[c].void_ratio, sigma_void[c], {}});
     }
-    // An extension can make runs scatter more than the baseline's (cohesive
-    // heaps fail in blocks): with repeats, that scatter, pooled over the grid,
-    // widens the interval. The fit itself keeps the baseline's weights, so that
-    // its chi2 compares with the baseline's.
-    const std::size_t groups = cand.grid.size() * n;
-    const double cand_scatter = pooled_scatter(job, groups, repeats, angle_of);
-    double interval_scale = 1.0;
-    for (std::size_t c = 0; c < n; ++c) {
-      const double wider = std::sqrt(std::pow(cases[c].sigma, 2) + std::pow(cand_scatter, 2) / repeats);
-      interval_scale = std::max(interval_scale, std::pow(wider / sigma[c], 2));
+    // An extension can make runs scatter far more at some of its values than
+    // the baseline's do (a cohesive heap at low gravity either stands as a block
+    // or fails). With repeats, each grid value's own scatter (pooled over the
+    // cases, never taken below the baseline's) is the simulated mean's error there.
+    std::vector<double> grid_scatter;
+    for (std::size_t g = 0; g < cand.grid.size(); ++g) {
+      const double at = repeats > 1 ? pooled_scatter(job + g * n * repeats, n, repeats, angle_of) : 0.0;
+      grid_scatter.push_back(std::max(at, scatter));
+      if (repeats > 1)
+        for (std::size_t c = 0; c < n; ++c) {
+          responses[c].obs[0].sigma = std::max(1e-3, cases[c].sigma);
+          responses[c].obs[0].simulated_sigma.push_back(grid_scatter.back() / std::sqrt(double(repeats)));
+        }
     }
     for (std::size_t g = 0; g < cand.grid.size(); ++g)
       for (std::size_t c = 0; c < n; ++c) {
@@ -377,7 +380,7 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
         if (cases[c].has_void_ratio()) responses[c].obs[1].simulated.push_back(mean_of(job, void_of, repeats));
         job += static_cast<std::size_t>(repeats);
       }
-    const ParameterFit fit = fit_parameter(cand.grid, responses, cand.log_scale, cand.discrete, interval_scale);
+    const ParameterFit fit = fit_parameter(cand.grid, responses, cand.log_scale, cand.discrete);
     // Does the candidate's effect follow the residual pattern across cases?
     std::vector<double> effect(n);
     double dot = 0, ne = 0, nr = 0;
@@ -399,8 +402,7 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
                       {"interval_open_low", fit.low <= cand.grid.front()},
                       {"interval_open_high", fit.high >= cand.grid.back()},
                       {"chi2", fit.chi2},
-                      {"run_scatter_deg", repeats > 1 ? nlohmann::json(cand_scatter) : nlohmann::json()},
-                      {"interval_scale", interval_scale},
+                      {"run_scatter_deg", grid_scatter},
                       {"rmse_in_sample_deg", fit.rmse_in_sample},
                       {"rmse_held_out_deg", fit.rmse_held_out},
                       {"held_out_gain", held_gain},

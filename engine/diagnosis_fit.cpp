@@ -51,8 +51,14 @@ Best minimise(const std::vector<double>& grid, const std::vector<CaseResponse>& 
     for (std::size_t c = 0; c < cases.size(); ++c) {
       if (c == skip) continue;
       for (const Observation& o : cases[c].obs) {
-        const double r = (o.measured - interpolate(grid, o.simulated, p, log_scale)) / o.sigma;
-        chi2 += r * r;
+        double var = o.sigma * o.sigma;
+        if (!o.simulated_sigma.empty()) {
+          std::vector<double> sim_var(o.simulated_sigma.size());
+          for (std::size_t g = 0; g < sim_var.size(); ++g) sim_var[g] = o.simulated_sigma[g] * o.simulated_sigma[g];
+          var += interpolate(grid, sim_var, p, log_scale);
+        }
+        const double d = o.measured - interpolate(grid, o.simulated, p, log_scale);
+        chi2 += d * d / var;
       }
     }
     b.chi2_curve.push_back(chi2);
@@ -80,7 +86,7 @@ double rmse(const std::vector<double>& r) {
 }
 
 ParameterFit fit_parameter(const std::vector<double>& grid, const std::vector<CaseResponse>& cases, bool log_scale,
-                           bool discrete, double interval_scale) {
+                           bool discrete) {
   ParameterFit f;
   const std::vector<double> trials = trial_values(grid, log_scale, discrete);
   const std::size_t none = cases.size();
@@ -93,7 +99,7 @@ ParameterFit fit_parameter(const std::vector<double>& grid, const std::vector<Ca
   std::size_t observations = 0;
   for (const auto& c : cases) observations += c.obs.size();
   const double dof = std::max(1.0, static_cast<double>(observations) - 1.0);
-  const double scale = std::max({1.0, best.chi2 / dof, interval_scale});
+  const double scale = std::max(1.0, best.chi2 / dof);
   f.low = std::numeric_limits<double>::infinity();
   f.high = -f.low;
   for (std::size_t k = 0; k < trials.size(); ++k)

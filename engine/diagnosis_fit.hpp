@@ -14,8 +14,12 @@ namespace regolith {
 /// One measured quantity of a case against its simulated response on the grid.
 struct Observation {
   double measured = 0.0;
-  double sigma = 0.0;             // total 1-sigma: measurement and simulation scatter in quadrature
+  double sigma = 0.0;             // 1-sigma of the measurement (and of the simulation, if simulated_sigma is empty)
   std::vector<double> simulated;  // one per grid value (mean over repeats)
+  /// Optional, one per grid value: the standard error of the simulated mean
+  /// there, added in quadrature to sigma at the interpolated parameter (runs can
+  /// scatter far more at some parameter values than at others).
+  std::vector<double> simulated_sigma = {};
 };
 
 /// A case's observations; the first is the slope angle, which the RMSEs report.
@@ -35,11 +39,8 @@ struct ParameterFit {
 
 /// `grid` ascending; `log_scale` interpolates in log(parameter) (the grid's first
 /// value may be 0, interpolated linearly to the next); `discrete` fits only grid values.
-/// `interval_scale` (>= 1) widens the interval's chi2 threshold: the caller's
-/// ratio of the errors the interval should carry to those the fit is weighted
-/// with, squared (e.g. a candidate whose runs scatter more than the baseline's).
 ParameterFit fit_parameter(const std::vector<double>& grid, const std::vector<CaseResponse>& cases, bool log_scale,
-                           bool discrete, double interval_scale = 1.0);
+                           bool discrete);
 
 /// The 0.95 quantile of chi-square with k degrees of freedom (a table to 10, then Wilson-Hilferty).
 double chi2_quantile_95(std::size_t k);

@@ -77,7 +77,7 @@ std::string diagnose(const fs::path& csv, const fs::path& report, int repeats = 
       run("diagnose " + csv.string() + " --quiet --no-plot --threads 2 --jobs 2 " + kBase +
           " --candidates rolling,cohesion,shape --repeats " + std::to_string(repeats) +
           " --grid contact.rolling_friction=0,0.05,0.1,0.2,0.3"
-          " --grid contact.cohesion=0,3e-5,6e-5,1e-4,1.5e-4,2e-4,3e-4 --grid elements=1,10 --out " +
+          " --grid contact.cohesion=0,2e-5,4e-5,7e-5,1e-4,1.5e-4,3e-4 --grid elements=1,10 --out " +
           cache.string() + " --json " + report.string());
   EXPECT_EQ(r.status, 0) << r.output;
   return read_text(report);
@@ -121,7 +121,10 @@ TEST(DiagnoseHidden, FindsHiddenRollingResistance) {
 
 TEST(DiagnoseHidden, FindsHiddenCohesion) {
   std::mt19937_64 rng(22);
-  const double hidden = std::exp(std::uniform_real_distribution<double>(std::log(5e-5), std::log(2e-4))(rng));
+  // Below about 1.2e-4 J/m^2 the heaps respond gradually; above it, at the
+  // Moon's gravity, a 300-sphere heap either stands as a block or fails (runs
+  // 10 deg apart or more, docs/diagnosis.md), and a slope angle says little.
+  const double hidden = std::exp(std::uniform_real_distribution<double>(std::log(3e-5), std::log(1e-4))(rng));
   const fs::path dir = scratch("diagnose-cohesion");
   const auto report = diagnose(
       make_measured(dir, "--set contact.cohesion=" + std::to_string(hidden), rng, kGravitiesAndSizes),
