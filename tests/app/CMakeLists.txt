@@ -18,7 +18,7 @@ gtest_discover_tests(test_collapse_cli PROPERTIES LABELS unit DISCOVERY_TIMEOUT 
 
 # Diagnoses of data with a hidden effect: minutes, so behind their own label.
 add_executable(test_diagnose_hidden test_diagnose_hidden.cpp)
-target_link_libraries(test_diagnose_hidden PRIVATE GTest::gtest_main regolith_warnings)
+target_link_libraries(test_diagnose_hidden PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json regolith_warnings)
 target_compile_definitions(test_diagnose_hidden PRIVATE REGOLITH_EXE="$<TARGET_FILE:regolith>")
 add_dependencies(test_diagnose_hidden regolith)
 gtest_discover_tests(test_diagnose_hidden PROPERTIES LABELS diagnosis DISCOVERY_TIMEOUT 60 TIMEOUT 5400)

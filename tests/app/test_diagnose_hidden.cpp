@@ -6,16 +6,19 @@
 // without spanning the whole grid, a gain above 2 (RMSE before over after) and
 // a held-out RMSE better than the baseline's; the control must come
 // back "none". Two cases, at Earth's and the Moon's gravity; for cohesion, which
-// matters more where grains weigh less, four: both gravities at two grain sizes
-// (the Bond number w/(rho g d^2) spans a factor 24), with two repeats per grid
-// point so the diagnosis measures the cohesive runs' own scatter. 300 spheres:
+// matters more where grains weigh less, three: Earth's gravity at two grain
+// sizes and the Moon's at the larger (the Bond number w/(rho g d^2) spans a
+// factor 24), with two repeats per grid point so the diagnosis measures the
+// cohesive runs' own scatter. 300 spheres:
 // their seed-to-seed scatter is 0.84 deg (docs/diagnosis.md). The diagnoses
 // share one run cache, so runs common to several tests are made once. Label
 // `diagnosis` (tens of minutes).
 #include "cli_support.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
+#include <array>
 #include <cmath>
 #include <random>
 #include <string>
@@ -30,7 +33,10 @@ struct Condition {
   std::string gravity, size_scale;
 };
 const std::vector<Condition> kTwoGravities = {{"9.81", "1"}, {"1.62", "1"}};
-const std::vector<Condition> kGravitiesAndSizes = {{"9.81", "1"}, {"1.62", "1"}, {"9.81", "2"}, {"1.62", "2"}};
+// Not the Moon's gravity with the small grains: there a heap with w above
+// 1.5e-4 J/m^2 either stands as a block (72-75 deg) or flows (15-18 deg),
+// seed by seed, and a slope angle says little (docs/diagnosis.md).
+const std::vector<Condition> kGravitiesAndSizes = {{"9.81", "1"}, {"9.81", "2"}, {"1.62", "2"}};
 
 struct Truth {
   double angle, void_ratio;
@@ -77,32 +83,30 @@ std::string diagnose(const fs::path& csv, const fs::path& report, int repeats = 
       run("diagnose " + csv.string() + " --quiet --no-plot --threads 2 --jobs 2 " + kBase +
           " --candidates rolling,cohesion,shape --repeats " + std::to_string(repeats) +
           " --grid contact.rolling_friction=0,0.05,0.1,0.2,0.3"
-          " --grid contact.cohesion=0,2e-5,4e-5,7e-5,1e-4,1.5e-4,3e-4 --grid elements=1,10 --out " +
+          " --grid contact.cohesion=0,2e-5,4e-5,7e-5,1e-4,1.5e-4,2e-4,3e-4,5e-4 --grid elements=1,10 --out " +
           cache.string() + " --json " + report.string());
   EXPECT_EQ(r.status, 0) << r.output;
   return read_text(report);
 }
 
-double number_after(const std::string& json, std::size_t from) {
-  return std::stod(json.substr(json.find_first_of("-0123456789", from)));
+// The report's top-level keys (a candidate's entry holds keys of the same names).
+nlohmann::json parse(const std::string& report) { return nlohmann::json::parse(report); }
+
+void expect_cause(const std::string& text, const std::string& key, double hidden) {
+  const nlohmann::json report = parse(text);
+  EXPECT_EQ(report["cause"], key) << text;
+  ASSERT_TRUE(report["fitted_interval"].contains(key)) << text;
+  const double low = report["fitted_interval"][key][0], high = report["fitted_interval"][key][1];
+  EXPECT_LE(low, hidden) << text;
+  EXPECT_GE(high, hidden) << text;
+  EXPECT_GT(report["gain"].get<double>(), 2.0) << text;
+  EXPECT_GT(report["held_out_gain"].get<double>(), 1.0) << text;  // also better than the baseline held out
 }
 
-void expect_cause(const std::string& report, const std::string& key, double hidden) {
-  EXPECT_NE(report.find("\"cause\": \"" + key + "\""), std::string::npos) << report;
-  const auto interval = report.find("\"fitted_interval\"");
-  ASSERT_NE(interval, std::string::npos) << report;
-  const auto open = report.find('[', interval);
-  const double low = number_after(report, open);
-  const double high = number_after(report, report.find(',', open));
-  EXPECT_LE(low, hidden) << report;
-  EXPECT_GE(high, hidden) << report;
-  const auto gain = report.find("\"gain\":");
-  ASSERT_NE(gain, std::string::npos);
-  EXPECT_GT(number_after(report, gain + 7), 2.0) << report;
-  const auto held_out = report.find("\"held_out_gain\":");
-  ASSERT_NE(held_out, std::string::npos);
-  EXPECT_GT(number_after(report, held_out + 16), 1.0) << report;  // also better than the baseline held out
-  return;
+std::array<double, 2> interval_of(const std::string& text, const std::string& key) {
+  const nlohmann::json report = parse(text);
+  if (!report["fitted_interval"].contains(key)) return {0.0, 0.0};
+  return {report["fitted_interval"][key][0].get<double>(), report["fitted_interval"][key][1].get<double>()};
 }
 
 }  // namespace
@@ -114,25 +118,20 @@ TEST(DiagnoseHidden, FindsHiddenRollingResistance) {
   const auto report = diagnose(make_measured(dir, "--set contact.rolling_friction=" + std::to_string(hidden), rng),
                                dir / "REPORT.json");
   expect_cause(report, "contact.rolling_friction", hidden);
-  const auto interval = report.find("\"fitted_interval\"");
-  const auto open = report.find('[', interval);
-  EXPECT_LT(number_after(report, report.find(',', open)) - number_after(report, open), 0.29) << "vacuous interval";
+  const auto [low, high] = interval_of(report, "contact.rolling_friction");
+  EXPECT_LT(high - low, 0.29) << "vacuous interval";
 }
 
 TEST(DiagnoseHidden, FindsHiddenCohesion) {
   std::mt19937_64 rng(22);
-  // Below about 1.2e-4 J/m^2 the heaps respond gradually; above it, at the
-  // Moon's gravity, a 300-sphere heap either stands as a block or fails (runs
-  // 10 deg apart or more, docs/diagnosis.md), and a slope angle says little.
-  const double hidden = std::exp(std::uniform_real_distribution<double>(std::log(3e-5), std::log(1e-4))(rng));
+  // Below 1e-4 J/m^2 the effect on these heaps is within their scatter.
+  const double hidden = std::exp(std::uniform_real_distribution<double>(std::log(1e-4), std::log(4e-4))(rng));
   const fs::path dir = scratch("diagnose-cohesion");
   const auto report = diagnose(
       make_measured(dir, "--set contact.cohesion=" + std::to_string(hidden), rng, kGravitiesAndSizes),
       dir / "REPORT.json", 2);
   expect_cause(report, "contact.cohesion", hidden);
-  const auto interval = report.find("\"fitted_interval\"");
-  const auto open = report.find('[', interval);
-  const double low = number_after(report, open), high = number_after(report, report.find(',', open));
+  const auto [low, high] = interval_of(report, "contact.cohesion");
   EXPECT_LT(high / std::max(low, 3e-6), 50.0) << "vacuous interval";
 }
 
@@ -147,5 +146,5 @@ TEST(DiagnoseHidden, ControlWithoutEffectComesBackNone) {
   std::mt19937_64 rng(44);
   const fs::path dir = scratch("diagnose-control");
   const auto report = diagnose(make_measured(dir, "", rng), dir / "REPORT.json");
-  EXPECT_NE(report.find("\"cause\": \"none\""), std::string::npos) << report;
+  EXPECT_EQ(parse(report)["cause"], "none") << report;
 }
