@@ -5,6 +5,7 @@
 #   fig22 (600 grains, K = 1, 2, 5, 10), fig24-26 (300 grains, K = 1: friction,
 #   stiffness, restitution), fig24-k10 (300 grains, K = 10: friction, stiffness, restitution),
 #   floors (300 spheres on the three floors), fig27 (3000 grains, K = 1 and 10),
+#   scatter-k10 (600 ten-sphere clumps, two more seeds),
 # or nothing for all. Output in validation-runs/.
 set -eu
 cd "$(dirname "$0")/.."
@@ -34,4 +35,6 @@ run floors && $R sweep --preset paper --set grains=300 --set elements=1 --vary f
 # width, 8.9 mm): a 20 mm floor keeps its toe on it.
 run fig27 && $R sweep --preset paper --set grains=3000 --set floor.length=20e-3 --vary elements=1,10 --jobs 1 \
   --checkpoint-every 0.02 --out $OUT/fig27-3000
+# Seed-to-seed scatter of 600 ten-sphere clumps (K = 10 of fig22 is seed 1).
+run scatter-k10 && $R sweep --preset paper --set elements=10 --vary seed=2,3 --jobs 1 --out $OUT/scatter-k10-600
 exit 0
