@@ -177,8 +177,8 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
             const auto cell_begin = grid.sorted.begin() + grid.cell_start[id];
             const auto cell_end = grid.sorted.begin() + grid.cell_start[id + 1];
             const auto first_after = std::upper_bound(cell_begin, cell_end, static_cast<ElementId>(i));
-            for (auto s = static_cast<std::size_t>(first_after - grid.sorted.begin());
-                 s < grid.cell_start[id + 1]; ++s) {
+            for (auto s = static_cast<std::size_t>(first_after - grid.sorted.begin()); s < grid.cell_start[id + 1];
+                 ++s) {
               const ElementId j = grid.sorted[s];
               if (grid.sorted_owner[s] == owner_i) continue;
               const Vec3 xj = grid.sorted_position[s] + image_shift;

@@ -127,9 +127,9 @@ TEST(DiagnoseHidden, FindsHiddenCohesion) {
   // Below 1e-4 J/m^2 the effect on these heaps is within their scatter.
   const double hidden = std::exp(std::uniform_real_distribution<double>(std::log(1e-4), std::log(4e-4))(rng));
   const fs::path dir = scratch("diagnose-cohesion");
-  const auto report = diagnose(
-      make_measured(dir, "--set contact.cohesion=" + std::to_string(hidden), rng, kGravitiesAndSizes),
-      dir / "REPORT.json", 2);
+  const auto report =
+      diagnose(make_measured(dir, "--set contact.cohesion=" + std::to_string(hidden), rng, kGravitiesAndSizes),
+               dir / "REPORT.json", 2);
   expect_cause(report, "contact.cohesion", hidden);
   const auto [low, high] = interval_of(report, "contact.cohesion");
   EXPECT_LT(high / std::max(low, 3e-6), 50.0) << "vacuous interval";
