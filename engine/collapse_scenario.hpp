@@ -30,16 +30,16 @@ struct CollapseScenario {
   std::filesystem::path library;  // LIBRARY.h5; empty: the built-in library
   double size_scale = 1.0;        // multiplies every grain's size and the specimen with it
   std::uint64_t seed = 1;
-  double gravity = 9.81;        // m/s^2, downwards (-z)
-  double density = 2700.0;      // kg/m^3
-  SimulationParams params;      // time step, contact law (contact.*), threads
-  double restitution = 0.0;     // > 0: cn from Eq. 2 for the mean grain mass, instead of contact.cn
-  double friction_deg = 27.0;   // contact.friction_deg as given (params.contact.friction is its tangent)
+  double gravity = 9.81;         // m/s^2, downwards (-z)
+  double density = 2700.0;       // kg/m^3
+  SimulationParams params;       // time step, contact law (contact.*), threads
+  double restitution = 0.0;      // > 0: cn from Eq. 2 for the mean grain mass, instead of contact.cn
+  double friction_deg = 27.0;    // contact.friction_deg as given (params.contact.friction is its tangent)
   double stiffness_scale = 1.0;  // multiplies kn and kt (the paper's stiffness sweep, Fig. 25)
-  double width = 0.0;           // m, specimen (column) width; 0: the paper's 1.0 mm scaled with grains
-  double height = 0.0;          // m, nominal settled height; 0: the paper's 1.3 mm scaled with grains
-  double depth = 0.0;           // m, periodic depth; 0: the paper's 0.2 mm
-  double solid_fraction = 0.6;  // solid share of the nominal specimen the grain sizes are chosen to fill
+  double width = 0.0;            // m, specimen (column) width; 0: the paper's 1.0 mm scaled with grains
+  double height = 0.0;           // m, nominal settled height; 0: the paper's 1.3 mm scaled with grains
+  double depth = 0.0;            // m, periodic depth; 0: the paper's 0.2 mm
+  double solid_fraction = 0.6;   // solid share of the nominal specimen the grain sizes are chosen to fill
   FloorKind floor = FloorKind::column;
   /// m, end of the floor: grains that roll past it are frozen there (a sphere on a
   /// smooth floor would roll on for ever) and the "full" floor's fixed layer ends

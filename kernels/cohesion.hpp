@@ -4,9 +4,9 @@
 // pulled harder than that. It adds no range beyond contact, so contact detection
 // is unchanged; the price is that a grain arriving with speed can still bounce
 // off (there is no JKR neck to stretch). tests/test_contact_terms.cpp checks the
-// equilibrium overlap 2 pi w R* / kn and the pull-off threshold. For scale: two 80 um grains of density 2700 kg/m^3 weigh 7e-9 N
-// at g = 9.81 m/s^2, so w = 6e-5 J/m^2 gives a Bond number (pull-off over
-// weight) of 1; at lunar gravity (1.62 m/s^2) the same w gives 6.
+// equilibrium overlap 2 pi w R* / kn and the pull-off threshold. For scale: two 80 um grains of density 2700 kg/m^3
+// weigh 7e-9 N at g = 9.81 m/s^2, so w = 6e-5 J/m^2 gives a Bond number (pull-off over weight) of 1; at lunar gravity
+// (1.62 m/s^2) the same w gives 6.
 #pragma once
 
 #include "kernels/contact_law.hpp"

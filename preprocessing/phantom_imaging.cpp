@@ -5,7 +5,6 @@
 
 #include "engine/parallel.hpp"
 
-
 #include <algorithm>
 #include <cmath>
 #include <numbers>
