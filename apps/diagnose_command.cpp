@@ -364,22 +364,20 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
     // the baseline's do (a cohesive heap at low gravity either stands as a block
     // or fails). With repeats, each grid value's own scatter (pooled over the
     // cases, never taken below the baseline's) is the simulated mean's error there.
+    if (repeats > 1)
+      for (std::size_t c = 0; c < n; ++c) responses[c].obs[0].sigma = std::max(1e-3, cases[c].sigma);
     std::vector<double> grid_scatter;
     for (std::size_t g = 0; g < cand.grid.size(); ++g) {
-      const double at = repeats > 1 ? pooled_scatter(job + g * n * repeats, n, repeats, angle_of) : 0.0;
+      const double at = repeats > 1 ? pooled_scatter(job, n, repeats, angle_of) : 0.0;
       grid_scatter.push_back(std::max(at, scatter));
-      if (repeats > 1)
-        for (std::size_t c = 0; c < n; ++c) {
-          responses[c].obs[0].sigma = std::max(1e-3, cases[c].sigma);
-          responses[c].obs[0].simulated_sigma.push_back(grid_scatter.back() / std::sqrt(double(repeats)));
-        }
-    }
-    for (std::size_t g = 0; g < cand.grid.size(); ++g)
       for (std::size_t c = 0; c < n; ++c) {
-        responses[c].obs[0].simulated.push_back(mean_of(job, angle_of, repeats));
+        Observation& angle = responses[c].obs[0];
+        angle.simulated.push_back(mean_of(job, angle_of, repeats));
+        if (repeats > 1) angle.simulated_variance.push_back(grid_scatter.back() * grid_scatter.back() / repeats);
         if (cases[c].has_void_ratio()) responses[c].obs[1].simulated.push_back(mean_of(job, void_of, repeats));
         job += static_cast<std::size_t>(repeats);
       }
+    }
     const ParameterFit fit = fit_parameter(cand.grid, responses, cand.log_scale, cand.discrete);
     // Does the candidate's effect follow the residual pattern across cases?
     std::vector<double> effect(n);

@@ -65,16 +65,21 @@ void BM_NeighborBuild(benchmark::State& state, BedKind kind) {
   counters(state, sim);
 }
 
-void BM_Step(benchmark::State& state, BedKind kind) {
-  const auto tiles = static_cast<std::size_t>(state.range(0));
-  const int threads = static_cast<int>(state.range(1));
-  Simulation& sim = bed(kind, tiles, threads);
+// Ten whole steps per iteration (element-steps/s), with the rebuild rate.
+void time_ten_steps(benchmark::State& state, Simulation& sim) {
   const std::uint64_t rebuilds0 = sim.rebuilds();
   for (auto _ : state) sim.step(10);
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * 10 * sim.elements().size()));
   state.counters["rebuilds_per_step"] =
       static_cast<double>(sim.rebuilds() - rebuilds0) / static_cast<double>(10 * state.iterations());
   counters(state, sim);
+}
+
+void BM_Step(benchmark::State& state, BedKind kind) {
+  const auto tiles = static_cast<std::size_t>(state.range(0));
+  const int threads = static_cast<int>(state.range(1));
+  Simulation& sim = bed(kind, tiles, threads);
+  time_ten_steps(state, sim);
 }
 
 // --- the peer cases B1 (spheres) and B2 (ten-sphere clumps) -----------------
@@ -93,12 +98,7 @@ Phase phase_arg(std::int64_t k) { return k == 0 ? Phase::settled : Phase::flowin
 void BM_ColumnStep(benchmark::State& state) {
   Simulation& sim = column(kind_arg(state.range(0)), static_cast<std::size_t>(state.range(1)),
                            phase_arg(state.range(2)), static_cast<int>(state.range(3)));
-  const std::uint64_t rebuilds0 = sim.rebuilds();
-  for (auto _ : state) sim.step(10);
-  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * 10 * sim.elements().size()));
-  state.counters["rebuilds_per_step"] =
-      static_cast<double>(sim.rebuilds() - rebuilds0) / static_cast<double>(10 * state.iterations());
-  counters(state, sim);
+  time_ten_steps(state, sim);
 }
 
 // The element and clump sums (row, column, walls; then per clump) of a step, on

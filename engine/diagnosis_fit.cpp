@@ -52,11 +52,7 @@ Best minimise(const std::vector<double>& grid, const std::vector<CaseResponse>& 
       if (c == skip) continue;
       for (const Observation& o : cases[c].obs) {
         double var = o.sigma * o.sigma;
-        if (!o.simulated_sigma.empty()) {
-          std::vector<double> sim_var(o.simulated_sigma.size());
-          for (std::size_t g = 0; g < sim_var.size(); ++g) sim_var[g] = o.simulated_sigma[g] * o.simulated_sigma[g];
-          var += interpolate(grid, sim_var, p, log_scale);
-        }
+        if (!o.simulated_variance.empty()) var += interpolate(grid, o.simulated_variance, p, log_scale);
         const double d = o.measured - interpolate(grid, o.simulated, p, log_scale);
         chi2 += d * d / var;
       }

@@ -14,12 +14,12 @@ namespace regolith {
 /// One measured quantity of a case against its simulated response on the grid.
 struct Observation {
   double measured = 0.0;
-  double sigma = 0.0;             // 1-sigma of the measurement (and of the simulation, if simulated_sigma is empty)
+  double sigma = 0.0;             // 1-sigma of the measurement (and of the simulation, if simulated_variance is empty)
   std::vector<double> simulated;  // one per grid value (mean over repeats)
-  /// Optional, one per grid value: the standard error of the simulated mean
-  /// there, added in quadrature to sigma at the interpolated parameter (runs can
+  /// Optional, one per grid value: the variance of the simulated mean there
+  /// (its standard error squared), interpolated and added to sigma^2 (runs can
   /// scatter far more at some parameter values than at others).
-  std::vector<double> simulated_sigma = {};
+  std::vector<double> simulated_variance = {};
 };
 
 /// A case's observations; the first is the slope angle, which the RMSEs report.
