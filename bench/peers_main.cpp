@@ -91,14 +91,18 @@ int run(const Options& o) {
   sim.step(steps);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double element_steps = static_cast<double>(sim.elements().size()) * static_cast<double>(steps);
+  const MemoryUse memory = sim.memory_use();
   std::printf(
       "{\"engine\": \"regolith\", \"kind\": \"%s\", \"phase\": \"%s\", \"elements\": %zu, \"threads\": %d, "
       "\"steps\": %zu, \"wall_s\": %.6g, \"element_steps_per_s\": %.6g, \"contacts_per_element\": %.4f, "
-      "\"candidate_pairs\": %zu, \"rebuilds\": %llu, \"kinetic_energy\": %.6g, \"state_hash\": \"%016llx\"}\n",
+      "\"candidate_pairs\": %zu, \"rebuilds\": %llu, \"kinetic_energy\": %.6g, \"state_hash\": \"%016llx\", "
+      "\"memory_bytes\": {\"elements\": %zu, \"clumps\": %zu, \"walls\": %zu, \"contacts\": %zu, "
+      "\"spare_contacts\": %zu, \"grid\": %zu, \"total\": %zu}}\n",
       get(o, "kind", "spheres").c_str(), get(o, "phase", "settled").c_str(), sim.elements().size(), s.threads, steps,
       wall, element_steps / wall, contacts_per_element(sim), sim.contacts().size(),
       static_cast<unsigned long long>(sim.rebuilds() - rebuilds0), sim.kinetic_energy(),
-      static_cast<unsigned long long>(state_hash(sim)));
+      static_cast<unsigned long long>(state_hash(sim)), memory.elements, memory.clumps, memory.walls, memory.contacts,
+      memory.spare_contacts, memory.grid, memory.total());
   return 0;
 }
 

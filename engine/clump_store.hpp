@@ -5,6 +5,7 @@
 #include "engine/types.hpp"
 
 #include <cstdint>
+#include <initializer_list>
 #include <vector>
 
 namespace regolith {
@@ -26,6 +27,17 @@ struct ClumpStore {
   std::vector<Image> image;
 
   std::size_t size() const { return position.size(); }
+  /// Gives back the slack of growing clump by clump, once set-up is done.
+  void shrink_to_fit() {
+    for (auto* v : {&position, &velocity, &angular_velocity, &inertia, &force, &torque}) v->shrink_to_fit();
+    orientation.shrink_to_fit();
+    mass.shrink_to_fit();
+    fixed.shrink_to_fit();
+    shape.shrink_to_fit();
+    first_element.shrink_to_fit();
+    element_count.shrink_to_fit();
+    image.shrink_to_fit();
+  }
 };
 
 }  // namespace regolith

@@ -4,6 +4,7 @@
 
 #include "engine/types.hpp"
 
+#include <initializer_list>
 #include <vector>
 
 namespace regolith {
@@ -17,6 +18,12 @@ struct ElementStore {
   std::vector<Vec3> torque;       // torque about the element centre, N m
 
   std::size_t size() const { return position.size(); }
+  /// Gives back the slack of growing element by element, once set-up is done.
+  void shrink_to_fit() {
+    for (auto* v : {&position, &body_offset, &force, &torque}) v->shrink_to_fit();
+    radius.shrink_to_fit();
+    owner.shrink_to_fit();
+  }
 };
 
 }  // namespace regolith

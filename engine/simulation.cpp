@@ -159,6 +159,8 @@ void Simulation::initialize() {
       }
   }
 
+  elements_.shrink_to_fit();
+  clumps_.shrink_to_fit();
   const std::size_t n = elements_.size();
   wall_force_.assign(walls_.size() * n, Vec3::Zero());
   wall_torque_.assign(walls_.size() * n, Vec3::Zero());
@@ -215,6 +217,7 @@ void Simulation::rebuild_contacts() {
     place_elements(exec_, clumps_, elements_);
   }
   const NeighborInput in{elements_.position, elements_.radius, elements_.owner, clumps_.image};
+  hand_over_rebuilt_buffers(contacts_, spare_contacts_);
   build_contact_list(exec_, in, box_, skin_, grid_, contacts_, spare_contacts_);
   std::swap(contacts_, spare_contacts_);
   position_at_rebuild_ = elements_.position;

@@ -9,6 +9,7 @@
 #include "engine/clump_template.hpp"
 #include "engine/contact_store.hpp"
 #include "engine/element_store.hpp"
+#include "engine/memory_use.hpp"
 #include "engine/parallel.hpp"
 #include "engine/parameters.hpp"
 #include "engine/stability.hpp"
@@ -104,6 +105,8 @@ class Simulation {
   Vec3 angular_momentum(ClumpId c) const;  // world frame, about the clump's centre of mass
   /// Pairs currently overlapping.
   std::size_t touching_pairs() const;
+  /// Bytes held by the state's arrays, by part.
+  MemoryUse memory_use() const;
 
  private:
   void validate() const;
@@ -134,7 +137,9 @@ class Simulation {
   PeriodicBox box_;
 
   ContactStore contacts_;
-  ContactStore spare_contacts_;  // the previous list, reused as the next build target
+  // The previous list: the next build target, holding between rebuilds only
+  // what the history merge reads (hand_over_rebuilt_buffers).
+  ContactStore spare_contacts_;
   CellGrid grid_;
   std::vector<Vec3> position_at_rebuild_;
 

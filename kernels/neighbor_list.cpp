@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <limits>
 #include <numeric>
 #include <stdexcept>
@@ -15,6 +16,19 @@ struct Candidate {
   Image key;
   Vec3 offset;
 };
+
+// Sizes a buffer whose every entry the build overwrites. std::vector::resize
+// may double the capacity when it grows; this reserves what is needed plus a
+// sixteenth, so lists that breathe by a few pairs between rebuilds neither
+// reallocate each time nor carry up to twice their size.
+template <class T>
+void size_for_overwrite(std::vector<T>& v, std::size_t n) {
+  if (v.capacity() < n) {
+    std::vector<T>().swap(v);
+    v.reserve(n + n / 16);
+  }
+  v.resize(n);
+}
 
 bool key_less(ElementId a_second, const Image& a_key, ElementId b_second, const Image& b_key) {
   if (a_second != b_second) return a_second < b_second;
@@ -207,14 +221,15 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
   const std::size_t pairs = fresh.row_start[n];
   if (pairs >= std::numeric_limits<ContactId>::max())
     throw std::runtime_error("contact detection: too many candidate pairs (" + std::to_string(pairs) + ")");
-  fresh.first.resize(pairs);
-  fresh.second.resize(pairs);
-  fresh.image_offset.resize(pairs);
-  fresh.image_key.resize(pairs);
-  fresh.history.resize(pairs);
-  fresh.force_on_first.assign(pairs, Vec3::Zero());
-  fresh.torque_on_first.assign(pairs, Vec3::Zero());
-  fresh.torque_on_second.assign(pairs, Vec3::Zero());
+  size_for_overwrite(fresh.first, pairs);
+  size_for_overwrite(fresh.second, pairs);
+  size_for_overwrite(fresh.image_offset, pairs);
+  size_for_overwrite(fresh.image_key, pairs);
+  size_for_overwrite(fresh.history, pairs);
+  for (auto* out : {&fresh.force_on_first, &fresh.torque_on_first, &fresh.torque_on_second}) {
+    size_for_overwrite(*out, pairs);
+    std::fill(out->begin(), out->end(), Vec3::Zero());
+  }
 
   const bool have_previous = previous.row_start.size() == n + 1;
   exec.for_each(chunks, 1, [&](std::size_t chunk) {
@@ -243,7 +258,7 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
   fresh.column_start.assign(n + 1, 0);
   for (std::size_t p = 0; p < pairs; ++p) ++fresh.column_start[fresh.second[p] + 1];
   std::partial_sum(fresh.column_start.begin(), fresh.column_start.end(), fresh.column_start.begin());
-  fresh.column_pairs.resize(pairs);
+  size_for_overwrite(fresh.column_pairs, pairs);
   std::vector<ContactId> fill(fresh.column_start.begin(), fresh.column_start.end() - 1);
   for (std::size_t p = 0; p < pairs; ++p) fresh.column_pairs[fill[fresh.second[p]]++] = static_cast<ContactId>(p);
 }

@@ -43,7 +43,8 @@ struct CellGrid {
 void bin_elements(const NeighborInput& in, const PeriodicBox& box, double min_cell_size, CellGrid& grid);
 
 /// Builds `fresh` from the current positions: all pairs with a gap below `skin`,
-/// history copied from `previous` where (first, second, image_key) matches.
+/// history copied from `previous` where (first, second, image_key) matches. Of
+/// `previous` only the rows, second ids, image keys and histories are read.
 void build_contact_list(const Executor& exec, const NeighborInput& in, const PeriodicBox& box, double skin,
                         CellGrid& grid, const ContactStore& previous, ContactStore& fresh);
 

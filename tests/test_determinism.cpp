@@ -30,6 +30,7 @@ struct Snapshot {
   std::size_t max_touching = 0;
   std::uint64_t rebuilds = 0;
   double kinetic_energy = 0.0;
+  MemoryUse memory;
 };
 
 Snapshot run(int threads, int steps) {
@@ -126,6 +127,7 @@ Snapshot run(int threads, int steps) {
   s.touching = sim.touching_pairs();
   s.rebuilds = sim.rebuilds();
   s.kinetic_energy = sim.kinetic_energy();
+  s.memory = sim.memory_use();
   return s;
 }
 
@@ -158,6 +160,25 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
   std::printf("%zu clumps, %zu elements, %zu candidate pairs, %zu touching (max %zu), %llu rebuilds\n",
               one.position.size(), one.elements, one.candidate_pairs, one.touching, one.max_touching,
               static_cast<unsigned long long>(one.rebuilds));
+}
+
+// Between rebuilds the previous list keeps only what the history merge reads:
+// per pair a second id, an image key and a history (64 bytes), against at least
+// 160 in the current list; growth slack is bounded.
+TEST(Memory, PreviousListHoldsOnlyTheMergeKeys) {
+  const Snapshot s = run(1, 1000);
+  ASSERT_GT(s.rebuilds, 1u);
+  const double pairs = static_cast<double>(s.candidate_pairs);
+  const double rows = 4.0 * static_cast<double>(s.elements + 1);
+  const double merge_bytes = sizeof(ElementId) + sizeof(Image) + sizeof(ContactHistory);
+  EXPECT_LE(static_cast<double>(s.memory.spare_contacts), 1.25 * merge_bytes * pairs + rows);
+  EXPECT_GE(static_cast<double>(s.memory.contacts), 160.0 * pairs);
+  EXPECT_LE(static_cast<double>(s.memory.contacts), 1.25 * 170.0 * pairs + 3.0 * rows);
+  EXPECT_EQ(s.memory.total(), s.memory.elements + s.memory.clumps + s.memory.walls + s.memory.contacts +
+                                  s.memory.spare_contacts + s.memory.grid);
+  std::printf("per pair: %.0f bytes in the list, %.0f in the previous one; %.0f bytes per element in all\n",
+              static_cast<double>(s.memory.contacts) / pairs, static_cast<double>(s.memory.spare_contacts) / pairs,
+              static_cast<double>(s.memory.total()) / static_cast<double>(s.elements));
 }
 
 }  // namespace

@@ -1,0 +1,32 @@
+// Simulation::memory_use, apart from the stepping code it has nothing to do with.
+#include "engine/memory_use.hpp"
+
+#include "engine/simulation.hpp"
+
+namespace regolith {
+
+namespace {
+
+std::size_t contact_bytes(const ContactStore& c) {
+  return reserved_bytes(c.first, c.second, c.image_offset, c.image_key, c.history, c.row_start, c.column_start,
+                        c.column_pairs, c.force_on_first, c.torque_on_first, c.torque_on_second);
+}
+
+}  // namespace
+
+MemoryUse Simulation::memory_use() const {
+  MemoryUse m;
+  const ElementStore& e = elements_;
+  m.elements = reserved_bytes(e.position, e.radius, e.owner, e.body_offset, e.force, e.torque, position_at_rebuild_);
+  const ClumpStore& c = clumps_;
+  m.clumps = reserved_bytes(c.position, c.orientation, c.velocity, c.angular_velocity, c.mass, c.inertia, c.force,
+                            c.torque, c.fixed, c.shape, c.first_element, c.element_count, c.image);
+  m.walls = reserved_bytes(wall_force_, wall_torque_, wall_history_, wall_slot_live_, wall_active_);
+  m.contacts = contact_bytes(contacts_);
+  m.spare_contacts = contact_bytes(spare_contacts_);
+  m.grid = reserved_bytes(grid_.cell_of, grid_.wrap, grid_.cell_start, grid_.sorted, grid_.sorted_position,
+                          grid_.sorted_radius, grid_.sorted_owner);
+  return m;
+}
+
+}  // namespace regolith
