@@ -422,6 +422,22 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
 
   report["cause"] = cause == "none" ? "none" : chosen["key"].get<std::string>();
   report["cause_candidate"] = cause;
+  // Other candidates that also give a significant gain and fit the data as well
+  // as the cause (chi2 within 3.84, the 95 % point for one parameter): the data
+  // cannot tell them from the cause, and the report says so rather than let the
+  // held-out ranking alone decide.
+  report["indistinguishable_from_cause"] = nlohmann::json::array();
+  if (cause != "none")
+    for (const auto& [name, cj] : report["candidates"].items())
+      if (name != cause && cj["significant_gain"].get<bool>() &&
+          cj["chi2"].get<double>() - chosen["chi2"].get<double>() < 3.841)
+        report["indistinguishable_from_cause"].push_back(
+            {{"candidate", name},
+             {"key", cj["key"]},
+             {"fitted", cj["fitted"]},
+             {"interval", cj["interval"]},
+             {"delta_chi2", cj["chi2"].get<double>() - chosen["chi2"].get<double>()},
+             {"rmse_held_out_deg", cj["rmse_held_out_deg"]}});
   if (cause != "none") {
     report["fitted"] = {{chosen["key"].get<std::string>(), chosen["fitted"]}};
     report["fitted_interval"] = {{chosen["key"].get<std::string>(), chosen["interval"]}};
@@ -455,6 +471,13 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
           chosen["interval"][0].get<double>(), chosen["interval"][1].get<double>(), base_rmse,
           chosen["rmse_in_sample_deg"].get<double>(), report["gain"].get<double>(),
           chosen["rmse_held_out_deg"].get<double>(), chosen["held_out_gain"].get<double>());
+    for (const auto& alt : report["indistinguishable_from_cause"])
+      std::printf(
+          "  but %s (%s) = %.4g [%.4g, %.4g] fits as well (chi2 %+.2f, held out %.2f deg): these data cannot "
+          "tell it from the cause\n",
+          alt["candidate"].get<std::string>().c_str(), alt["key"].get<std::string>().c_str(),
+          alt["fitted"].get<double>(), alt["interval"][0].get<double>(), alt["interval"][1].get<double>(),
+          alt["delta_chi2"].get<double>(), alt["rmse_held_out_deg"].get<double>());
     std::printf("wrote %s/REPORT.json%s (%zu runs, %zu reused from the cache)\n", o.out.string().c_str(),
                 o.no_plot ? "" : " and diagnosis.png", unique_dirs.size(), reused);
   }

@@ -16,6 +16,12 @@ target_compile_definitions(test_collapse_cli PRIVATE REGOLITH_EXE="$<TARGET_FILE
 add_dependencies(test_collapse_cli regolith)
 gtest_discover_tests(test_collapse_cli PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
+add_executable(test_diagnose_cli test_diagnose_cli.cpp)
+target_link_libraries(test_diagnose_cli PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json regolith_warnings)
+target_compile_definitions(test_diagnose_cli PRIVATE REGOLITH_EXE="$<TARGET_FILE:regolith>")
+add_dependencies(test_diagnose_cli regolith)
+gtest_discover_tests(test_diagnose_cli PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
 # Diagnoses of data with a hidden effect: minutes, so behind their own label.
 add_executable(test_diagnose_hidden test_diagnose_hidden.cpp)
 target_link_libraries(test_diagnose_hidden PRIVATE GTest::gtest_main nlohmann_json::nlohmann_json regolith_warnings)

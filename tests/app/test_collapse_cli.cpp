@@ -136,24 +136,3 @@ TEST(CollapseCli, BadInputExitsNonzeroNamingTheKeyAndWritesNothing) {
   EXPECT_NE(resume.status, 0);
   EXPECT_NE(resume.output.find("scenario.toml"), std::string::npos) << resume.output;
 }
-
-TEST(DiagnoseCli, BadInputExitsNonzeroNamingTheFieldAndStartsNoRun) {
-  const fs::path dir = scratch("diagnose-bad");
-  const fs::path csv = dir / "measured.csv";
-  struct Case {
-    std::string csv_text, args, expect;
-  };
-  for (const Case& c : {Case{"case,slope_angle_deg\na,xyz\n", "", "slope_angle_deg: 'xyz' is not a number"},
-                        Case{"case,gravity\na,9.81\n", "", "no 'slope_angle_deg' column"},
-                        Case{"case,slope_angle_deg\na,30,1\n", "", "3 fields, the header has 2"},
-                        Case{"case,slope_angle_deg\na,30\n", "--candidates bogus", "unknown candidate 'bogus'"},
-                        Case{"case,slope_angle_deg\na,30\n", "--grid contact.cohesion=0,abc", "'abc' is not a number"},
-                        Case{"case,slope_angle_deg\na,30\n", "--budget 3", "--budget: the diagnosis needs"},
-                        Case{"case,contact.bogus,slope_angle_deg\na,1,30\n", "", "contact.bogus"}}) {
-    std::ofstream(csv) << c.csv_text;
-    const auto r = run("diagnose " + csv.string() + " --quiet " + c.args + " --out " + (dir / "out").string());
-    EXPECT_NE(r.status, 0) << c.csv_text;
-    EXPECT_NE(r.output.find(c.expect), std::string::npos) << r.output;
-    EXPECT_FALSE(fs::exists(dir / "out" / "REPORT.json")) << c.csv_text;
-  }
-}

@@ -1,18 +1,21 @@
 // `regolith diagnose` must find an effect hidden in data. Each test makes
 // "measured" data by running regolith with one extension switched on at a value
-// drawn from a seeded range (or none, for the control), on another seed than the
+// drawn from a seeded range (or none, for the control), on other seeds than the
 // diagnosis uses, adds noise, keeps only the CSV, and hands it to `diagnose`,
 // which must name the hidden cause, give an interval that holds the hidden value
 // without spanning the whole grid, a gain above 2 (RMSE before over after) and
 // a held-out RMSE better than the baseline's; the control must come
-// back "none". Two cases, at Earth's and the Moon's gravity; for cohesion, which
-// matters more where grains weigh less, three: Earth's gravity at two grain
-// sizes and the Moon's at the larger (the Bond number w/(rho g d^2) spans a
-// factor 24), with two repeats per grid point so the diagnosis measures the
-// cohesive runs' own scatter. 300 spheres:
-// their seed-to-seed scatter is 0.84 deg (docs/diagnosis.md). The diagnoses
-// share one run cache, so runs common to several tests are made once. Label
-// `diagnosis` (tens of minutes).
+// back "none". Two cases, at Earth's and the Moon's gravity, one experiment per
+// case. Cohesion matters more where grains weigh less, and cohesive heaps
+// scatter 2-3 deg from seed to seed where cohesionless ones scatter under 1 deg
+// (docs/diagnosis.md), so its test is built as a careful experimenter would:
+// four cases (Earth's gravity at grain sizes x1, x2 and x4, the Moon's at x2; the
+// Bond number w/(rho g d^2) spans a factor 96, so the largest grains are an
+// anchor that cohesion leaves alone and rolling resistance does not), each
+// measured three times and reported as the mean with its standard error, and
+// three repeats per grid point so the diagnosis measures the cohesive runs' own
+// scatter. 300 spheres. The diagnoses share one run cache, so runs common to
+// several tests are made once. Label `diagnosis` (tens of minutes).
 #include "cli_support.hpp"
 
 #include <gtest/gtest.h>
@@ -36,7 +39,7 @@ const std::vector<Condition> kTwoGravities = {{"9.81", "1"}, {"1.62", "1"}};
 // Not the Moon's gravity with the small grains: there a heap with w above
 // 1.5e-4 J/m^2 either stands as a block (72-75 deg) or flows (15-18 deg),
 // seed by seed, and a slope angle says little (docs/diagnosis.md).
-const std::vector<Condition> kGravitiesAndSizes = {{"9.81", "1"}, {"9.81", "2"}, {"1.62", "2"}};
+const std::vector<Condition> kGravitiesAndSizes = {{"9.81", "1"}, {"9.81", "2"}, {"9.81", "4"}, {"1.62", "2"}};
 
 struct Truth {
   double angle, void_ratio;
@@ -53,11 +56,14 @@ Truth run_truth(const std::string& sets, const fs::path& dir) {
   return {value("slope_angle_fit_deg"), value("initial_void_ratio")};
 }
 
-// Measured data with the hidden setting (e.g. "--set contact.cohesion=1e-4"),
-// noise of 0.5 deg and 0.01 in void ratio. The stated sigmas, 1.0 deg and 0.02,
-// also cover the seed-to-seed scatter of the model (0.84 deg over 15 seeds).
+// Measured data with the hidden setting (e.g. "--set contact.cohesion=1e-4"):
+// the mean of `experiments` runs per case on seeds 1001, 1002, ..., with noise of
+// 0.5 deg and 0.01 in void ratio. The stated sigmas, at least 1.0 deg and 0.02,
+// also cover the seed-to-seed scatter of the model (0.84 deg over 15 seeds for
+// cohesionless heaps); with several experiments the angle's sigma is the
+// standard error of their mean where that is larger.
 fs::path make_measured(const fs::path& dir, const std::string& hidden, std::mt19937_64& rng,
-                       const std::vector<Condition>& conditions = kTwoGravities) {
+                       const std::vector<Condition>& conditions = kTwoGravities, int experiments = 1) {
   std::normal_distribution<double> angle_noise(0.0, 0.5), void_noise(0.0, 0.01);
   const fs::path csv = dir / "measured.csv";
   std::ofstream out(csv);
@@ -65,12 +71,26 @@ fs::path make_measured(const fs::path& dir, const std::string& hidden, std::mt19
          "ratio\n";
   for (const Condition& c : conditions) {
     const std::string name = "g" + c.gravity + "-x" + c.size_scale;
-    const fs::path truth_dir = dir / ("truth-" + name);
-    const Truth t = run_truth(
-        "--set gravity=" + c.gravity + " --set size_scale=" + c.size_scale + " --set seed=1001 " + hidden, truth_dir);
-    fs::remove_all(truth_dir);  // no trace of the truth is left for the diagnosis
-    out << name << "," << c.gravity << "," << c.size_scale << "," << t.angle + angle_noise(rng) << ",1.0,"
-        << t.void_ratio + void_noise(rng) << ",0.02\n";
+    std::vector<Truth> runs;
+    for (int e = 0; e < experiments; ++e) {
+      const fs::path truth_dir = dir / ("truth-" + name + "-" + std::to_string(e));
+      runs.push_back(run_truth("--set gravity=" + c.gravity + " --set size_scale=" + c.size_scale +
+                                   " --set seed=" + std::to_string(1001 + e) + " " + hidden,
+                               truth_dir));
+      fs::remove_all(truth_dir);  // no trace of the truth is left for the diagnosis
+    }
+    std::vector<double> angles;
+    double angle = 0.0, void_ratio = 0.0;
+    for (const Truth& t : runs) {
+      angles.push_back(t.angle + angle_noise(rng));
+      angle += angles.back() / experiments;
+      void_ratio += (t.void_ratio + void_noise(rng)) / experiments;
+    }
+    double variance = 0.0;  // sample variance of the measured angles
+    for (double a : angles) variance += std::pow(a - angle, 2) / std::max(1, experiments - 1);
+    const double sigma = std::max(1.0, std::sqrt(variance / experiments));
+    out << name << "," << c.gravity << "," << c.size_scale << "," << angle << "," << sigma << "," << void_ratio
+        << ",0.02\n";
   }
   out.close();
   EXPECT_TRUE(out) << "could not write " << csv;
@@ -128,8 +148,8 @@ TEST(DiagnoseHidden, FindsHiddenCohesion) {
   const double hidden = std::exp(std::uniform_real_distribution<double>(std::log(1e-4), std::log(4e-4))(rng));
   const fs::path dir = scratch("diagnose-cohesion");
   const auto report =
-      diagnose(make_measured(dir, "--set contact.cohesion=" + std::to_string(hidden), rng, kGravitiesAndSizes),
-               dir / "REPORT.json", 2);
+      diagnose(make_measured(dir, "--set contact.cohesion=" + std::to_string(hidden), rng, kGravitiesAndSizes, 3),
+               dir / "REPORT.json", 3);
   expect_cause(report, "contact.cohesion", hidden);
   const auto [low, high] = interval_of(report, "contact.cohesion");
   EXPECT_LT(high / std::max(low, 3e-6), 50.0) << "vacuous interval";
