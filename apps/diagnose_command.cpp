@@ -390,6 +390,9 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
     }
     const double alignment = ne > 0 && nr > 0 ? dot / std::sqrt(ne * nr) : 0.0;
     const double held_gain = fit.rmse_held_out > 0 ? base_rmse / fit.rmse_held_out : 0.0;
+    double chi2_held_out = 0.0;  // of the slope angles, each case predicted without it
+    for (std::size_t c = 0; c < n; ++c)
+      chi2_held_out += std::pow((cases[c].angle - fit.held_out_predicted[c]) / sigma[c], 2);
     const bool better = significant && chi2_base - fit.chi2 > 3.841 && fit.rmse_held_out < base_rmse;
     nlohmann::json cj{{"key", cand.key},
                       {"what", cand.what},
@@ -400,6 +403,7 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
                       {"interval_open_low", fit.low <= cand.grid.front()},
                       {"interval_open_high", fit.high >= cand.grid.back()},
                       {"chi2", fit.chi2},
+                      {"chi2_held_out", chi2_held_out},
                       {"run_scatter_deg", grid_scatter},
                       {"rmse_in_sample_deg", fit.rmse_in_sample},
                       {"rmse_held_out_deg", fit.rmse_held_out},
@@ -423,21 +427,24 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
   report["cause"] = cause == "none" ? "none" : chosen["key"].get<std::string>();
   report["cause_candidate"] = cause;
   // Other candidates that also give a significant gain and fit the data as well
-  // as the cause (chi2 within 3.84, the 95 % point for one parameter): the data
-  // cannot tell them from the cause, and the report says so rather than let the
-  // held-out ranking alone decide.
+  // as the cause, both in sample and held out (chi2 within 3.84, the 95 % point
+  // for one parameter): the data cannot tell them from the cause, and the report
+  // says so rather than let the held-out ranking alone decide.
   report["indistinguishable_from_cause"] = nlohmann::json::array();
+  auto worse_by = [&](const nlohmann::json& cj, const char* key) {
+    return cj[key].get<double>() - chosen[key].get<double>();
+  };
   if (cause != "none")
     for (const auto& [name, cj] : report["candidates"].items())
-      if (name != cause && cj["significant_gain"].get<bool>() &&
-          cj["chi2"].get<double>() - chosen["chi2"].get<double>() < 3.841)
-        report["indistinguishable_from_cause"].push_back(
-            {{"candidate", name},
-             {"key", cj["key"]},
-             {"fitted", cj["fitted"]},
-             {"interval", cj["interval"]},
-             {"delta_chi2", cj["chi2"].get<double>() - chosen["chi2"].get<double>()},
-             {"rmse_held_out_deg", cj["rmse_held_out_deg"]}});
+      if (name != cause && cj["significant_gain"].get<bool>() && worse_by(cj, "chi2") < 3.841 &&
+          worse_by(cj, "chi2_held_out") < 3.841)
+        report["indistinguishable_from_cause"].push_back({{"candidate", name},
+                                                          {"key", cj["key"]},
+                                                          {"fitted", cj["fitted"]},
+                                                          {"interval", cj["interval"]},
+                                                          {"delta_chi2", worse_by(cj, "chi2")},
+                                                          {"delta_chi2_held_out", worse_by(cj, "chi2_held_out")},
+                                                          {"rmse_held_out_deg", cj["rmse_held_out_deg"]}});
   if (cause != "none") {
     report["fitted"] = {{chosen["key"].get<std::string>(), chosen["fitted"]}};
     report["fitted_interval"] = {{chosen["key"].get<std::string>(), chosen["interval"]}};
@@ -473,11 +480,11 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
           chosen["rmse_held_out_deg"].get<double>(), chosen["held_out_gain"].get<double>());
     for (const auto& alt : report["indistinguishable_from_cause"])
       std::printf(
-          "  but %s (%s) = %.4g [%.4g, %.4g] fits as well (chi2 %+.2f, held out %.2f deg): these data cannot "
-          "tell it from the cause\n",
+          "  but %s (%s) = %.4g [%.4g, %.4g] fits as well (chi2 %+.2f in sample, %+.2f held out): these data "
+          "cannot tell it from the cause\n",
           alt["candidate"].get<std::string>().c_str(), alt["key"].get<std::string>().c_str(),
           alt["fitted"].get<double>(), alt["interval"][0].get<double>(), alt["interval"][1].get<double>(),
-          alt["delta_chi2"].get<double>(), alt["rmse_held_out_deg"].get<double>());
+          alt["delta_chi2"].get<double>(), alt["delta_chi2_held_out"].get<double>());
     std::printf("wrote %s/REPORT.json%s (%zu runs, %zu reused from the cache)\n", o.out.string().c_str(),
                 o.no_plot ? "" : " and diagnosis.png", unique_dirs.size(), reused);
   }
