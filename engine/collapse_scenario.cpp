@@ -51,7 +51,7 @@ const std::map<std::string, std::set<std::string>>& allowed_keys() {
         "specimen", "floor", "settle", "rest", "output", "neighbor"}},
       {"contact",
        {"model", "kn", "kt", "cn", "ct", "friction_deg", "restitution", "rolling_friction", "cohesion",
-        "stiffness_scale"}},
+        "cohesion_range", "stiffness_scale"}},
       {"specimen", {"width", "height", "depth", "solid_fraction"}},
       {"floor", {"kind", "length"}},
       {"settle", {"kinetic_energy", "max_time"}},
@@ -150,6 +150,8 @@ CollapseScenario load_collapse_scenario(const std::filesystem::path& file, const
   non_negative("contact.ct", c.ct);
   non_negative("contact.rolling_friction", c.rolling_friction);
   non_negative("contact.cohesion", c.cohesion);
+  non_negative("contact.cohesion_range", c.cohesion_range);
+  if (c.cohesion_range > 1.0) ctx.fail("contact.cohesion_range", "must be at most 1 (a fraction of R*)");
   if (auto* n = node("contact.friction_deg")) {
     const double deg = key_number(ctx, *n, "contact.friction_deg");
     if (deg < 0.0 || deg >= 90.0) ctx.fail("contact.friction_deg", "must be in [0, 90) degrees");
@@ -232,6 +234,9 @@ std::vector<std::pair<std::string, std::string>> collapse_keys(const CollapseSce
       {"output.profile_bin", n(s.profile_bin)},
   };
   if (s.restitution > 0.0) keys.emplace_back("contact.restitution", n(s.restitution));
+  // Listed only where it acts, so that runs without cohesion have the same keys
+  // (and the same run-cache hash) with or without it.
+  if (c.cohesion > 0.0 && c.cohesion_range > 0.0) keys.emplace_back("contact.cohesion_range", n(c.cohesion_range));
   std::sort(keys.begin(), keys.end());
   return keys;
 }

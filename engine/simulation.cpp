@@ -116,6 +116,8 @@ void Simulation::validate() const {
           "contact.cohesion must be >= 0 J/m^2 (got " + num(c.cohesion) + ")");
   require(c.rolling_friction == 0.0 || model_->uses_rolling_friction,
           "contact.rolling_friction is set but contact.model '" + p.contact_model + "' has no rolling resistance");
+  require(std::isfinite(c.cohesion_range) && c.cohesion_range >= 0.0 && c.cohesion_range <= 1.0,
+          "contact.cohesion_range must be in [0, 1] (a fraction of R*; got " + num(c.cohesion_range) + ")");
   require(c.cohesion == 0.0 || model_->uses_cohesion,
           "contact.cohesion is set but contact.model '" + p.contact_model + "' has no cohesion");
   require(!clumps_.position.empty(), "the system has no clumps");
@@ -147,6 +149,13 @@ void Simulation::initialize() {
   double r_min = elements_.radius[0];
   for (double r : elements_.radius) r_min = std::min(r_min, r);
   skin_ = params_.skin > 0.0 ? params_.skin : 0.2 * r_min;
+  // Pairs within the cohesive neck's reach of each other pull while apart, so
+  // they must be candidates too: the list's cut-off grows by the largest reach
+  // (R* is at most half the largest radius). Wall contacts have no neck.
+  double r_max = 0.0;
+  for (double r : elements_.radius) r_max = std::max(r_max, r);
+  neck_reach_ =
+      model_->uses_cohesion && params_.contact.cohesion > 0.0 ? params_.contact.cohesion_range * 0.5 * r_max : 0.0;
 
   for (int a = 0; a < 3; ++a) {
     if (!box_.periodic[a]) continue;
@@ -218,7 +227,7 @@ void Simulation::rebuild_contacts() {
   }
   const NeighborInput in{elements_.position, elements_.radius, elements_.owner, clumps_.image};
   hand_over_rebuilt_buffers(contacts_, spare_contacts_);
-  build_contact_list(exec_, in, box_, skin_, grid_, contacts_, spare_contacts_);
+  build_contact_list(exec_, in, box_, skin_ + neck_reach_, grid_, contacts_, spare_contacts_);
   std::swap(contacts_, spare_contacts_);
   position_at_rebuild_ = elements_.position;
   ++rebuilds_;

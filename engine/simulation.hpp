@@ -103,7 +103,7 @@ class Simulation {
   double translational_kinetic_energy(ClumpId c) const;
   double rotational_kinetic_energy(ClumpId c) const;
   Vec3 angular_momentum(ClumpId c) const;  // world frame, about the clump's centre of mass
-  /// Pairs currently overlapping.
+  /// Pairs exerting a force: overlapping, or held by a cohesive neck.
   std::size_t touching_pairs() const;
   /// Bytes held by the state's arrays, by part.
   MemoryUse memory_use() const;
@@ -153,6 +153,7 @@ class Simulation {
 
   StabilityLimit stability_;
   double skin_ = 0.0;
+  double neck_reach_ = 0.0;  // m, added to the contact list's cut-off (cohesion_range)
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   std::uint64_t rebuilds_ = 0;

@@ -60,6 +60,12 @@ struct ContactParams {
   /// Work of adhesion w (J/m^2 = N/m): the pull-off force is 2 pi w R*
   /// (kernels/cohesion.hpp). 0: off.
   double cohesion = 0.0;
+  /// Reach of the cohesive neck beyond contact, as a fraction of R*
+  /// (dimensionless): surfaces separating with a gap below cohesion_range R*
+  /// are still pulled, by 2 pi w R* falling linearly to zero at that gap;
+  /// approaching surfaces feel nothing (kernels/cohesion.hpp). 0: the pull acts
+  /// only while they touch.
+  double cohesion_range = 0.0;
 };
 
 /// Rotates a history vector into the current contact plane, keeping its length,

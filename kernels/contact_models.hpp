@@ -23,6 +23,8 @@ struct LinearWithTerms {
   static constexpr const char* name = kRolling && kCohesion ? "linear_rolling_cohesion"
                                       : kRolling            ? "linear_rolling"
                                                             : "linear_cohesion";
+  /// Pairs apart may still pull (the cohesive neck); see apart().
+  static constexpr bool acts_apart = kCohesion;
 
   ContactForce operator()(const ContactGeometry& g, const PairKinematics& k, const Params& p, double dt,
                           ContactHistory& h) const {
@@ -31,6 +33,11 @@ struct LinearWithTerms {
     ContactForce f{linear_spring_dashpot_force(g, k, p, dt, h, attraction, repulsion), Vec3::Zero()};
     if constexpr (kRolling) f.couple_on_i = rolling_resistance_couple(g, k, p, dt, h, repulsion);
     return f;
+  }
+
+  /// Surfaces `gap` > 0 apart (g.overlap unused): the neck's pull on i, towards j.
+  Vec3 apart(double gap, const ContactGeometry& g, const PairKinematics& k, const Params& p) const {
+    return cohesive_neck_pull(gap, k.relative_velocity.dot(g.normal), g, p) * g.normal;
   }
 };
 

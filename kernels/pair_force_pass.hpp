@@ -6,7 +6,16 @@
 #include "engine/parallel.hpp"
 #include "kernels/body_view.hpp"
 
+#include <cmath>
+
 namespace regolith {
+
+/// Models whose pairs can exert a force while apart declare `acts_apart = true`
+/// and an `apart(gap, geometry, kinematics, params)` returning the force on i.
+template <class Model>
+concept ActsApart = requires {
+  requires Model::acts_apart;
+};
 
 /// Pairs [begin, end). Flattened: the contact model and Eigen's small vector
 /// operations are inlined into the loop (GCC otherwise keeps the model out of line).
@@ -29,6 +38,14 @@ template <class Model>
         // Apart: the contact is over and its tangential spring released.
         contacts.history[p] = ContactHistory{};
         contacts.force_on_first[p].setZero();
+        if constexpr (ActsApart<Model>) {
+          // A pull along the line of centres has no moment about either centre.
+          const double dist = std::sqrt(dist2);
+          const ContactGeometry g{d / dist, 0.0, ri * rj / touch};
+          const Vec3 vi = body.point_velocity(i, body.element_arm(i));
+          const Vec3 vj = body.point_velocity(j, body.element_arm(j));
+          contacts.force_on_first[p] = model.apart(dist - touch, g, PairKinematics{vj - vi}, params);
+        }
         contacts.torque_on_first[p].setZero();
         contacts.torque_on_second[p].setZero();
         continue;

@@ -58,6 +58,7 @@ TEST(CollapseScenario, EveryKeyCanBeSet) {
                                                      "contact.stiffness_scale=10",
                                                      "contact.rolling_friction=0.1",
                                                      "contact.cohesion=1e-4",
+                                                     "contact.cohesion_range=0.2",
                                                      "specimen.width=2e-3",
                                                      "specimen.height=3e-3",
                                                      "specimen.depth=0.4e-3",
@@ -84,6 +85,7 @@ TEST(CollapseScenario, EveryKeyCanBeSet) {
   EXPECT_DOUBLE_EQ(s.stiffness_scale, 10.0);
   EXPECT_DOUBLE_EQ(s.params.contact.rolling_friction, 0.1);
   EXPECT_DOUBLE_EQ(s.params.contact.cohesion, 1e-4);
+  EXPECT_DOUBLE_EQ(s.params.contact.cohesion_range, 0.2);
   EXPECT_DOUBLE_EQ(s.width, 2e-3);
   EXPECT_DOUBLE_EQ(s.depth, 0.4e-3);
   EXPECT_EQ(s.floor, FloorKind::full);
@@ -99,6 +101,7 @@ TEST(CollapseScenario, BadInputNamesTheKey) {
   EXPECT_NE(error_of({"grains=2.5"}).find("grains: must be a whole number"), std::string::npos);
   EXPECT_NE(error_of({"floor.kind=bumpy"}).find("floor.kind"), std::string::npos);
   EXPECT_NE(error_of({"contact.restitution=1.5"}).find("contact.restitution"), std::string::npos);
+  EXPECT_NE(error_of({"contact.cohesion_range=2"}).find("contact.cohesion_range"), std::string::npos);
   EXPECT_NE(error_of({"contact.friction_deg=95"}).find("contact.friction_deg"), std::string::npos);
   EXPECT_NE(error_of({"rest.min_time=3"}).find("rest.min_time"), std::string::npos);
   EXPECT_NE(error_of({"time_step=abc"}).find("time_step: must be a number"), std::string::npos);
@@ -132,6 +135,21 @@ TEST(CollapseScenario, ResolvedKeysReproduceTheScenario) {
   const CollapseScenario b = load_collapse_scenario({}, "", overrides);
   EXPECT_EQ(collapse_keys(a), collapse_keys(b));
   EXPECT_EQ(a.params.contact.friction, b.params.contact.friction);  // bitwise: the run must not change
+}
+
+// The neck's reach is listed only where it acts, so that runs without cohesion
+// keep their keys (and their run-cache hash) whether or not a reach is set.
+TEST(CollapseScenario, CohesionRangeIsListedOnlyWithCohesion) {
+  auto listed = [](const std::vector<std::string>& sets) {
+    for (const auto& [k, v] : collapse_keys(load_collapse_scenario({}, "paper", sets)))
+      if (k == "contact.cohesion_range") return true;
+    return false;
+  };
+  EXPECT_FALSE(listed({}));
+  EXPECT_FALSE(listed({"contact.cohesion_range=0.1"}));
+  EXPECT_EQ(collapse_keys(load_collapse_scenario({}, "paper", {"contact.cohesion_range=0.1"})),
+            collapse_keys(load_collapse_scenario({}, "paper", {})));
+  EXPECT_TRUE(listed({"contact.cohesion_range=0.1", "contact.cohesion=1e-4"}));
 }
 
 }  // namespace

@@ -6,6 +6,9 @@
 // Cohesion: a sphere on a floor in zero gravity sinks to the overlap where the
 // spring balances the pull-off force, delta = 2 pi w r / kn; pulled away by a
 // body force it stays attached below the pull-off force and leaves above it.
+// With a neck (contact.cohesion_range = lambda), two spheres separating from
+// contact lose the neck's work pi w lambda R*^2: they leave with
+// v^2 = v0^2 - 2 W / mu, or, with less than W, stay within the neck's reach.
 #include "kernels/contact_models.hpp"
 #include "support.hpp"
 
@@ -123,6 +126,54 @@ TEST(Cohesion, PullOffForceDecidesWhetherTheSphereLeaves) {
   EXPECT_LT(z, r) << "left the floor below the pull-off force";
   sink(w, 1.25 * g_off, 100000, z, pull_off / kn);
   EXPECT_GT(z, 1.01 * r) << "stayed on the floor above the pull-off force";
+}
+
+struct Separation {
+  double final_speed;  // relative, along the line of centres
+  double max_gap;      // between the surfaces
+};
+
+// Two equal spheres whose surfaces are 1 nm apart, separating at v0, no gravity.
+Separation separate(double w, double lambda, double v0) {
+  const double r = 1.0e-4;
+  ContactParams c = table3_contact();
+  c.cohesion = w;
+  c.cohesion_range = lambda;
+  QuietSimulation q(quiet_params(1.0e-6, c));
+  const TemplateId t = q.sim.add_template(ClumpTemplate::sphere(r, kDensity));
+  q.sim.add_clump(t, at(Vec3::Zero(), Vec3(-0.5 * v0, 0, 0)));
+  q.sim.add_clump(t, at(Vec3(2.0 * r + 1.0e-9, 0, 0), Vec3(0.5 * v0, 0, 0)));
+  q.sim.initialize();
+  Separation out{0.0, 0.0};
+  for (int k = 0; k < 2000; ++k) {
+    q.sim.step();
+    const ClumpStore& cl = q.sim.clumps();
+    out.max_gap = std::max(out.max_gap, cl.position[1].x() - cl.position[0].x() - 2.0 * r);
+  }
+  out.final_speed = q.sim.clumps().velocity[1].x() - q.sim.clumps().velocity[0].x();
+  return out;
+}
+
+TEST(Cohesion, NeckTakesItsWorkFromASeparatingPair) {
+  const double r = 1.0e-4, w = 1.0e-3, lambda = 0.1;
+  const double r_eff = 0.5 * r, mu = 0.5 * sphere_mass(r);
+  const double work = std::numbers::pi * w * lambda * r_eff * r_eff;  // 7.9e-13 J
+  const double v0 = std::sqrt(4.0 * work / mu);                       // leaves with v0 / sqrt(2)
+  const Separation s = separate(w, lambda, v0);
+  EXPECT_NEAR(s.final_speed, v0 / std::sqrt(2.0), 0.002 * v0);
+  EXPECT_GT(s.max_gap, lambda * r_eff);
+  // Without a range the pull acts only in contact: the pair leaves as it came.
+  EXPECT_NEAR(separate(w, 0.0, v0).final_speed, v0, 1e-9 * v0);
+}
+
+TEST(Cohesion, NeckHoldsAPairWithLessThanItsWork) {
+  const double r = 1.0e-4, w = 1.0e-3, lambda = 0.1;
+  const double r_eff = 0.5 * r, mu = 0.5 * sphere_mass(r);
+  const double work = std::numbers::pi * w * lambda * r_eff * r_eff;
+  const double v0 = std::sqrt(work / mu);  // half the kinetic energy the neck takes
+  const Separation s = separate(w, lambda, v0);
+  EXPECT_LT(s.max_gap, lambda * r_eff);
+  EXPECT_LT(std::abs(s.final_speed), 1e-3 * v0);
 }
 
 TEST(ContactModels, AutoPicksTheTermsWhoseCoefficientsAreSet) {

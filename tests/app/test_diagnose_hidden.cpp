@@ -97,10 +97,10 @@ fs::path make_measured(const fs::path& dir, const std::string& hidden, std::mt19
   return csv;
 }
 
-std::string diagnose(const fs::path& csv, const fs::path& report, int repeats = 1) {
+std::string diagnose(const fs::path& csv, const fs::path& report, int repeats = 1, const std::string& model = "") {
   const fs::path cache = fs::temp_directory_path() / "regolith-diagnose-hidden-cache";
   const auto r =
-      run("diagnose " + csv.string() + " --quiet --no-plot --threads 2 --jobs 2 " + kBase +
+      run("diagnose " + csv.string() + " --quiet --no-plot --threads 2 --jobs 2 " + kBase + " " + model +
           " --candidates rolling,cohesion,shape --repeats " + std::to_string(repeats) +
           " --grid contact.rolling_friction=0,0.05,0.1,0.2,0.3"
           " --grid contact.cohesion=0,2e-5,4e-5,7e-5,1e-4,1.5e-4,2e-4,3e-4,5e-4 --grid elements=1,10 --out " +
@@ -144,12 +144,16 @@ TEST(DiagnoseHidden, FindsHiddenRollingResistance) {
 
 TEST(DiagnoseHidden, FindsHiddenCohesion) {
   std::mt19937_64 rng(22);
-  // Below 1e-4 J/m^2 the effect on these heaps is within their scatter.
-  const double hidden = std::exp(std::uniform_real_distribution<double>(std::log(1e-4), std::log(4e-4))(rng));
+  // Cohesion with a neck (contact.cohesion_range 0.1 R*), which captures slow
+  // grains; the neck is part of the model under diagnosis, only w is hidden.
+  // From 3e-5 J/m^2 the effect stands out of the scatter where the Bond number
+  // is largest; up to 1.5e-4 no case stands as a block (docs/diagnosis.md).
+  const std::string neck = "--set contact.cohesion_range=0.1";
+  const double hidden = std::exp(std::uniform_real_distribution<double>(std::log(3e-5), std::log(1.5e-4))(rng));
   const fs::path dir = scratch("diagnose-cohesion");
-  const auto report =
-      diagnose(make_measured(dir, "--set contact.cohesion=" + std::to_string(hidden), rng, kGravitiesAndSizes, 3),
-               dir / "REPORT.json", 3);
+  const auto report = diagnose(
+      make_measured(dir, neck + " --set contact.cohesion=" + std::to_string(hidden), rng, kGravitiesAndSizes, 3),
+      dir / "REPORT.json", 3, neck);
   expect_cause(report, "contact.cohesion", hidden);
   const auto [low, high] = interval_of(report, "contact.cohesion");
   EXPECT_LT(high / std::max(low, 3e-6), 50.0) << "vacuous interval";
