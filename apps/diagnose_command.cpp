@@ -48,7 +48,8 @@ std::vector<Candidate> candidate_table() {
        {0.0, 1e-5, 3e-5, 1e-4, 3e-4},
        true,
        false,
-       "cohesion (DMT pull-off 2 pi w R*, work of adhesion w in J/m^2)"},
+       "cohesion (DMT pull-off 2 pi w R*, work of adhesion w in J/m^2; a neck beyond contact where the "
+       "baseline sets contact.cohesion_range)"},
       {"shape", "elements", {1, 2, 5, 10}, false, true, "grain shape: K-sphere clumps of the grain library"},
       {"friction",
        "contact.friction_deg",
