@@ -11,10 +11,11 @@
 // (docs/diagnosis.md), so its test is built as a careful experimenter would:
 // four cases (Earth's gravity at grain sizes x1, x2 and x4, the Moon's at x2; the
 // Bond number w/(rho g d^2) spans a factor 96, so the largest grains are an
-// anchor that cohesion leaves alone and rolling resistance does not), each
-// measured three times and reported as the mean with its standard error, and
+// anchor that cohesion leaves nearly alone and rolling resistance does not),
+// each measured three times and reported as the mean with its standard error,
 // three repeats per grid point so the diagnosis measures the cohesive runs' own
-// scatter. 300 spheres. The diagnoses share one run cache, so runs common to
+// scatter, and a cohesion model with a neck (contact.cohesion_range), without
+// which cohesion barely acts on a flow. 300 spheres. The diagnoses share one run cache, so runs common to
 // several tests are made once. Label `diagnosis` (tens of minutes).
 #include "cli_support.hpp"
 
