@@ -1,10 +1,11 @@
 // Cohesion: a constant attractive normal force while two surfaces touch, the
 // Derjaguin-Muller-Toporov pull-off 2 pi w R* for a work of adhesion w (J/m^2).
 // It is the simplest model with a pull-off strength: a contact breaks when it is
-// pulled harder than that. It adds no range beyond contact, so contact detection
-// is unchanged; the price is that a grain arriving with speed can still bounce
-// off (there is no JKR neck to stretch) unless contact.cohesion_range gives the
-// pull a reach beyond contact on the way out (cohesive_neck_pull).
+// pulled harder than that. By default it adds no range beyond contact, so contact
+// detection is unchanged; the price is that a grain arriving with speed bounces
+// off (there is no JKR neck to stretch). contact.cohesion_range gives the pull a
+// reach beyond contact on the way out (cohesive_neck_pull), and the contact list
+// a cut-off longer by that reach.
 // tests/test_contact_terms.cpp checks the equilibrium overlap 2 pi w R* / kn,
 // the pull-off threshold and the work the neck takes from a separating pair. For scale: two 80 um grains of density
 // 2700 kg/m^3 weigh 7e-9 N at g = 9.81 m/s^2, so w = 6e-5 J/m^2 gives a Bond number (pull-off over weight) of 1; at
