@@ -2,10 +2,10 @@
 // one-element clump and goes through exactly the same code path.
 #pragma once
 
+#include "engine/memory_use.hpp"
 #include "engine/types.hpp"
 
 #include <cstdint>
-#include <initializer_list>
 #include <vector>
 
 namespace regolith {
@@ -29,14 +29,8 @@ struct ClumpStore {
   std::size_t size() const { return position.size(); }
   /// Gives back the slack of growing clump by clump, once set-up is done.
   void shrink_to_fit() {
-    for (auto* v : {&position, &velocity, &angular_velocity, &inertia, &force, &torque}) v->shrink_to_fit();
-    orientation.shrink_to_fit();
-    mass.shrink_to_fit();
-    fixed.shrink_to_fit();
-    shape.shrink_to_fit();
-    first_element.shrink_to_fit();
-    element_count.shrink_to_fit();
-    image.shrink_to_fit();
+    shrink_each(position, orientation, velocity, angular_velocity, mass, inertia, force, torque, fixed, shape,
+                first_element, element_count, image);
   }
 };
 

@@ -2,9 +2,9 @@
 // Elements of one clump are contiguous; their ids are stable for the whole run.
 #pragma once
 
+#include "engine/memory_use.hpp"
 #include "engine/types.hpp"
 
-#include <initializer_list>
 #include <vector>
 
 namespace regolith {
@@ -19,11 +19,7 @@ struct ElementStore {
 
   std::size_t size() const { return position.size(); }
   /// Gives back the slack of growing element by element, once set-up is done.
-  void shrink_to_fit() {
-    for (auto* v : {&position, &body_offset, &force, &torque}) v->shrink_to_fit();
-    radius.shrink_to_fit();
-    owner.shrink_to_fit();
-  }
+  void shrink_to_fit() { shrink_each(position, radius, owner, body_offset, force, torque); }
 };
 
 }  // namespace regolith

@@ -20,14 +20,15 @@ struct MemoryUse {
   std::size_t total() const { return elements + clumps + walls + contacts + spare_contacts + grid; }
 };
 
-template <class T>
-std::size_t reserved_bytes(const std::vector<T>& v) {
-  return v.capacity() * sizeof(T);
+template <class... T>
+std::size_t reserved_bytes(const std::vector<T>&... v) {
+  return (std::size_t{0} + ... + (v.capacity() * sizeof(T)));
 }
 
-template <class T, class... More>
-std::size_t reserved_bytes(const std::vector<T>& v, const More&... more) {
-  return reserved_bytes(v) + reserved_bytes(more...);
+/// Gives back the slack of vectors grown element by element.
+template <class... V>
+void shrink_each(V&... v) {
+  (v.shrink_to_fit(), ...);
 }
 
 }  // namespace regolith

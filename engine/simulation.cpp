@@ -3,6 +3,7 @@
 #include "engine/integrator.hpp"
 #include "kernels/reduction.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <iostream>
@@ -146,16 +147,12 @@ void Simulation::initialize() {
           " of the single-contact stability limit (" + stability_.reason +
           "); elements with several contacts may go unstable");
 
-  double r_min = elements_.radius[0];
-  for (double r : elements_.radius) r_min = std::min(r_min, r);
-  skin_ = params_.skin > 0.0 ? params_.skin : 0.2 * r_min;
+  const auto [r_min, r_max] = std::minmax_element(elements_.radius.begin(), elements_.radius.end());
+  skin_ = params_.skin > 0.0 ? params_.skin : 0.2 * *r_min;
   // Pairs within the cohesive neck's reach of each other pull while apart, so
   // they must be candidates too: the list's cut-off grows by the largest reach
   // (R* is at most half the largest radius). Wall contacts have no neck.
-  double r_max = 0.0;
-  for (double r : elements_.radius) r_max = std::max(r_max, r);
-  neck_reach_ =
-      model_->uses_cohesion && params_.contact.cohesion > 0.0 ? params_.contact.cohesion_range * 0.5 * r_max : 0.0;
+  neck_reach_ = params_.contact.cohesion > 0.0 ? params_.contact.cohesion_range * 0.5 * *r_max : 0.0;
 
   for (int a = 0; a < 3; ++a) {
     if (!box_.periodic[a]) continue;

@@ -32,8 +32,12 @@ inline double cohesive_pull_off(const ContactGeometry& g, const ContactParams& p
 /// grains' kinetic energy, as cohesion in a flow should. Without a range (the
 /// default) the pull does the same work on the way in as on the way out and
 /// captures nothing (docs/diagnosis.md).
+inline double cohesive_neck_reach(const ContactGeometry& g, const ContactParams& p) {
+  return p.cohesion_range * g.effective_radius;
+}
+
 inline double cohesive_neck_pull(double gap, double vn, const ContactGeometry& g, const ContactParams& p) {
-  const double reach = p.cohesion_range * g.effective_radius;
+  const double reach = cohesive_neck_reach(g, p);
   if (vn <= 0.0 || gap >= reach) return 0.0;
   return cohesive_pull_off(g, p) * (1.0 - gap / reach);
 }

@@ -23,7 +23,7 @@ struct LinearWithTerms {
   static constexpr const char* name = kRolling && kCohesion ? "linear_rolling_cohesion"
                                       : kRolling            ? "linear_rolling"
                                                             : "linear_cohesion";
-  /// Pairs apart may still pull (the cohesive neck); see apart().
+  /// Pairs apart may still pull (the cohesive neck), up to apart_reach(); see apart().
   static constexpr bool acts_apart = kCohesion;
 
   ContactForce operator()(const ContactGeometry& g, const PairKinematics& k, const Params& p, double dt,
@@ -34,6 +34,9 @@ struct LinearWithTerms {
     if constexpr (kRolling) f.couple_on_i = rolling_resistance_couple(g, k, p, dt, h, repulsion);
     return f;
   }
+
+  /// The largest gap at which apart() can pull (0: none).
+  double apart_reach(const ContactGeometry& g, const Params& p) const { return cohesive_neck_reach(g, p); }
 
   /// Surfaces `gap` > 0 apart (g.overlap unused): the neck's pull on i, towards j.
   Vec3 apart(double gap, const ContactGeometry& g, const PairKinematics& k, const Params& p) const {

@@ -10,8 +10,9 @@
 
 namespace regolith {
 
-/// Models whose pairs can exert a force while apart declare `acts_apart = true`
-/// and an `apart(gap, geometry, kinematics, params)` returning the force on i.
+/// Models whose pairs can exert a force while apart declare `acts_apart = true`,
+/// an `apart_reach(geometry, params)` beyond which they cannot, and an
+/// `apart(gap, geometry, kinematics, params)` returning the force on i.
 template <class Model>
 concept ActsApart = requires {
   requires Model::acts_apart;
@@ -40,11 +41,14 @@ template <class Model>
         contacts.force_on_first[p].setZero();
         if constexpr (ActsApart<Model>) {
           // A pull along the line of centres has no moment about either centre.
+          // Pairs out of reach (all of them without a neck) cost one square root.
           const double dist = std::sqrt(dist2);
           const ContactGeometry g{d / dist, 0.0, ri * rj / touch};
-          const Vec3 vi = body.point_velocity(i, body.element_arm(i));
-          const Vec3 vj = body.point_velocity(j, body.element_arm(j));
-          contacts.force_on_first[p] = model.apart(dist - touch, g, PairKinematics{vj - vi}, params);
+          if (dist - touch < model.apart_reach(g, params)) {
+            const Vec3 vi = body.point_velocity(i, body.element_arm(i));
+            const Vec3 vj = body.point_velocity(j, body.element_arm(j));
+            contacts.force_on_first[p] = model.apart(dist - touch, g, PairKinematics{vj - vi}, params);
+          }
         }
         contacts.torque_on_first[p].setZero();
         contacts.torque_on_second[p].setZero();

@@ -37,9 +37,10 @@ struct Condition {
   std::string gravity, size_scale;
 };
 const std::vector<Condition> kTwoGravities = {{"9.81", "1"}, {"1.62", "1"}};
-// Not the Moon's gravity with the small grains: there a heap with w above
-// 1.5e-4 J/m^2 either stands as a block (72-75 deg) or flows (15-18 deg),
-// seed by seed, and a slope angle says little (docs/diagnosis.md).
+// Not the Moon's gravity with the small grains: without the neck a heap there
+// stands as a block at one seed and flows at the next from w of about 1.5e-4
+// J/m^2 (with the neck, even the larger grains do from 2e-4), and a slope angle
+// says little (docs/diagnosis.md).
 const std::vector<Condition> kGravitiesAndSizes = {{"9.81", "1"}, {"9.81", "2"}, {"9.81", "4"}, {"1.62", "2"}};
 
 struct Truth {
