@@ -39,7 +39,7 @@ struct Condition {
 const std::vector<Condition> kTwoGravities = {{"9.81", "1"}, {"1.62", "1"}};
 // Not the Moon's gravity with the small grains: without the neck a heap there
 // stands as a block at one seed and flows at the next from w of about 1.5e-4
-// J/m^2 (with the neck, even the larger grains do from 2e-4), and a slope angle
+// J/m^2 (with the neck, even the larger grains do from 3e-4), and a slope angle
 // says little (docs/diagnosis.md).
 const std::vector<Condition> kGravitiesAndSizes = {{"9.81", "1"}, {"9.81", "2"}, {"9.81", "4"}, {"1.62", "2"}};
 
