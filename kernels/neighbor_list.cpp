@@ -17,6 +17,14 @@ struct Candidate {
   Vec3 offset;
 };
 
+// One neighbour-cell offset along one axis, as seen from one element.
+struct AxisStep {
+  int cell;       // the cell's index along the axis
+  int shift;      // periods crossed to reach it
+  double gap2;    // squared distance from the element to the cell's slab
+  double offset;  // shift * box length along the axis
+};
+
 // Sizes a buffer whose every entry the build overwrites. std::vector::resize
 // may double the capacity when it grows; this reserves what is needed plus a
 // sixteenth, so lists that breathe by a few pairs between rebuilds neither
@@ -132,6 +140,7 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
   exec.for_each(chunks, 1, [&](std::size_t chunk) {
     auto& out = found[chunk];
     auto& lens = row_len[chunk];
+    std::array<std::vector<AxisStep>, 3> axis_steps;
     const std::size_t begin = chunk * kChunk;
     const std::size_t end = std::min(n, begin + kChunk);
     lens.assign(end - begin, 0);
@@ -156,37 +165,39 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
         return std::max(0.0, to_face) + (std::abs(o) - 1) * grid.cell_size[a];
       };
       const double reach_any = radius_i + max_radius + skin;
-      for (int oz = -grid.reach[2]; oz <= grid.reach[2]; ++oz) {
-        const double gz = gap(2, oz);
-        if (gz * gz >= reach_any * reach_any) continue;
-        for (int oy = -grid.reach[1]; oy <= grid.reach[1]; ++oy) {
-          const double gy = gap(1, oy);
-          const double gyz2 = gz * gz + gy * gy;
-          if (gyz2 >= reach_any * reach_any) continue;
-          for (int ox = -grid.reach[0]; ox <= grid.reach[0]; ++ox) {
-            const double gx = gap(0, ox);
-            if (gyz2 + gx * gx >= reach_any * reach_any) continue;
-            const std::array<int, 3> o{ox, oy, oz};
-            std::array<int, 3> cell{};
-            Image shift = Image::Zero();
-            bool inside = true;
-            for (int a = 0; a < 3; ++a) {
-              const int raw = c[a] + o[a];
-              if (box.periodic[a]) {
-                const int d = grid.dims[a];
-                const int wrapped = ((raw % d) + d) % d;
-                shift[a] = (raw - wrapped) / d;
-                cell[a] = wrapped;
-              } else if (raw < 0 || raw >= grid.dims[a]) {
-                inside = false;
-              } else {
-                cell[a] = raw;
-              }
-            }
-            if (!inside) continue;
-            const std::size_t id =
-                (static_cast<std::size_t>(cell[2]) * grid.dims[1] + cell[1]) * grid.dims[0] + cell[0];
-            const Vec3 image_shift = box.offset(shift);
+      const double reach_any2 = reach_any * reach_any;
+      // Per axis, the neighbour cells within reach: index, periodic shift and
+      // the squared lower bound on the distance. Wrapping by steps of one
+      // period instead of integer division keeps this cheap: it runs for every
+      // element and its 27 (or more) neighbour cells.
+      for (int a = 0; a < 3; ++a) {
+        auto& steps = axis_steps[a];
+        steps.clear();
+        for (int o = -grid.reach[a]; o <= grid.reach[a]; ++o) {
+          const double g = gap(a, o);
+          if (g * g >= reach_any2) continue;
+          int cell = c[a] + o;
+          int shift = 0;
+          if (box.periodic[a]) {
+            const int d = grid.dims[a];
+            while (cell < 0) cell += d, --shift;
+            while (cell >= d) cell -= d, ++shift;
+          } else if (cell < 0 || cell >= grid.dims[a]) {
+            continue;
+          }
+          steps.push_back({cell, shift, g * g, box.periodic[a] ? shift * box.length(a) : 0.0});
+        }
+      }
+      for (const AxisStep& z : axis_steps[2]) {
+        for (const AxisStep& y : axis_steps[1]) {
+          const double gyz2 = z.gap2 + y.gap2;
+          if (gyz2 >= reach_any2) continue;
+          const std::size_t zy = (static_cast<std::size_t>(z.cell) * grid.dims[1] + y.cell) * grid.dims[0];
+          for (const AxisStep& x : axis_steps[0]) {
+            if (gyz2 + x.gap2 >= reach_any2) continue;
+            const std::size_t id = zy + x.cell;
+            const Image shift(x.shift, y.shift, z.shift);
+            const Vec3 image_shift(x.offset, y.offset, z.offset);
             // A cell's elements are in id order: start past those with j <= i.
             const auto cell_begin = grid.sorted.begin() + grid.cell_start[id];
             const auto cell_end = grid.sorted.begin() + grid.cell_start[id + 1];
