@@ -24,8 +24,7 @@ MemoryUse Simulation::memory_use() const {
   m.walls = reserved_bytes(wall_force_, wall_torque_, wall_history_, wall_slot_live_, wall_active_);
   m.contacts = contact_bytes(contacts_);
   m.spare_contacts = contact_bytes(spare_contacts_);
-  m.grid = reserved_bytes(grid_.cell_of, grid_.wrap, grid_.cell_start, grid_.sorted, grid_.sorted_position,
-                          grid_.sorted_radius, grid_.sorted_owner);
+  m.grid = grid_.reserved();
   return m;
 }
 

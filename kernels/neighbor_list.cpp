@@ -1,5 +1,8 @@
 #include "kernels/neighbor_list.hpp"
 
+#include "engine/memory_use.hpp"
+#include "kernels/candidate_search.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <initializer_list>
@@ -10,20 +13,6 @@
 
 namespace regolith {
 namespace {
-
-struct Candidate {
-  ElementId second;
-  Image key;
-  Vec3 offset;
-};
-
-// One neighbour-cell offset along one axis, as seen from one element.
-struct AxisStep {
-  int cell;       // the cell's index along the axis
-  int shift;      // periods crossed to reach it
-  double gap2;    // squared distance from the element to the cell's slab
-  double offset;  // shift * box length along the axis
-};
 
 // Sizes a buffer whose every entry the build overwrites. std::vector::resize
 // may double the capacity when it grows; this reserves what is needed plus a
@@ -38,20 +27,18 @@ void size_for_overwrite(std::vector<T>& v, std::size_t n) {
   v.resize(n);
 }
 
-bool key_less(ElementId a_second, const Image& a_key, ElementId b_second, const Image& b_key) {
-  if (a_second != b_second) return a_second < b_second;
-  for (int k = 0; k < 3; ++k)
-    if (a_key[k] != b_key[k]) return a_key[k] < b_key[k];
-  return false;
-}
-
-// Fixed chunks so that the concatenation order, and hence the list, is the same
-// for any thread count.
-constexpr std::size_t kChunk = 2048;
-
 }  // namespace
 
-void bin_elements(const NeighborInput& in, const PeriodicBox& box, double min_cell_size, CellGrid& grid) {
+std::size_t CellGrid::reserved() const {
+  auto bins = [](const CellBins& b) {
+    return reserved_bytes(b.cell_of, b.wrap, b.cell_start, b.sorted, b.sorted_position, b.sorted_radius,
+                          b.sorted_owner);
+  };
+  return bins(*this) + bins(clump_bins) +
+         reserved_bytes(clump_first, clump_count, clump_centre, clump_bound, clump_id, near_start, near);
+}
+
+void bin_elements(const NeighborInput& in, const PeriodicBox& box, double min_cell_size, CellBins& grid) {
   const std::size_t n = in.position.size();
   Vec3 lo = Vec3::Constant(std::numeric_limits<double>::max());
   Vec3 hi = Vec3::Constant(std::numeric_limits<double>::lowest());
@@ -133,101 +120,21 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
   for (double r : in.radius) max_radius = std::max(max_radius, r);
   bin_elements(in, box, 2.0 * max_radius + skin, grid);
 
-  const std::size_t chunks = (n + kChunk - 1) / kChunk;
-  std::vector<std::vector<Candidate>> found(chunks);
-  std::vector<std::vector<ContactId>> row_len(chunks);
-
-  exec.for_each(chunks, 1, [&](std::size_t chunk) {
-    auto& out = found[chunk];
-    auto& lens = row_len[chunk];
-    std::array<std::vector<AxisStep>, 3> axis_steps;
-    const std::size_t begin = chunk * kChunk;
-    const std::size_t end = std::min(n, begin + kChunk);
-    lens.assign(end - begin, 0);
-    for (std::size_t i = begin; i < end; ++i) {
-      const CellId ci = grid.cell_of[i];
-      const int cx = static_cast<int>(ci % grid.dims[0]);
-      const int cy = static_cast<int>((ci / grid.dims[0]) % grid.dims[1]);
-      const int cz = static_cast<int>(ci / (static_cast<std::size_t>(grid.dims[0]) * grid.dims[1]));
-      const std::array<int, 3> c{cx, cy, cz};
-      const Vec3 xi = in.position[i] - box.offset(grid.wrap[i]);
-      const ClumpId owner_i = in.owner[i];
-      const double radius_i = in.radius[i];
-      const std::size_t row_begin = out.size();
-      // Distance from xi to the neighbour cell at offset o along axis a: a lower
-      // bound for any element binned there (elements clamped into an edge cell
-      // lie beyond its outer face, further still). Cells out of reach of xi are
-      // skipped without reading their elements.
-      auto gap = [&](int a, int o) {
-        if (o == 0) return 0.0;
-        const double cell_lo = grid.origin[a] + c[a] * grid.cell_size[a];
-        const double to_face = o < 0 ? xi[a] - cell_lo : cell_lo + grid.cell_size[a] - xi[a];
-        return std::max(0.0, to_face) + (std::abs(o) - 1) * grid.cell_size[a];
-      };
-      const double reach_any = radius_i + max_radius + skin;
-      const double reach_any2 = reach_any * reach_any;
-      // Per axis, the neighbour cells within reach: index, periodic shift and
-      // the squared lower bound on the distance. Wrapping by steps of one
-      // period instead of integer division keeps this cheap: it runs for every
-      // element and its 27 (or more) neighbour cells.
-      for (int a = 0; a < 3; ++a) {
-        auto& steps = axis_steps[a];
-        steps.clear();
-        for (int o = -grid.reach[a]; o <= grid.reach[a]; ++o) {
-          const double g = gap(a, o);
-          if (g * g >= reach_any2) continue;
-          int cell = c[a] + o;
-          int shift = 0;
-          if (box.periodic[a]) {
-            const int d = grid.dims[a];
-            while (cell < 0) cell += d, --shift;
-            while (cell >= d) cell -= d, ++shift;
-          } else if (cell < 0 || cell >= grid.dims[a]) {
-            continue;
-          }
-          steps.push_back({cell, shift, g * g, box.periodic[a] ? shift * box.length(a) : 0.0});
-        }
-      }
-      for (const AxisStep& z : axis_steps[2]) {
-        for (const AxisStep& y : axis_steps[1]) {
-          const double gyz2 = z.gap2 + y.gap2;
-          if (gyz2 >= reach_any2) continue;
-          const std::size_t zy = (static_cast<std::size_t>(z.cell) * grid.dims[1] + y.cell) * grid.dims[0];
-          for (const AxisStep& x : axis_steps[0]) {
-            if (gyz2 + x.gap2 >= reach_any2) continue;
-            const std::size_t id = zy + x.cell;
-            const Image shift(x.shift, y.shift, z.shift);
-            const Vec3 image_shift(x.offset, y.offset, z.offset);
-            // A cell's elements are in id order: start past those with j <= i.
-            const auto cell_begin = grid.sorted.begin() + grid.cell_start[id];
-            const auto cell_end = grid.sorted.begin() + grid.cell_start[id + 1];
-            const auto first_after = std::upper_bound(cell_begin, cell_end, static_cast<ElementId>(i));
-            for (auto s = static_cast<std::size_t>(first_after - grid.sorted.begin()); s < grid.cell_start[id + 1];
-                 ++s) {
-              const ElementId j = grid.sorted[s];
-              if (grid.sorted_owner[s] == owner_i) continue;
-              const Vec3 xj = grid.sorted_position[s] + image_shift;
-              const double reach = radius_i + grid.sorted_radius[s] + skin;
-              if ((xj - xi).squaredNorm() >= reach * reach) continue;
-              // Offset applied to the stored (not wrapped) positions, and the
-              // same shift in unwrapped coordinates as the history key.
-              const Image stored_shift = shift - grid.wrap[j] + grid.wrap[i];
-              const Image key = stored_shift - in.clump_image[in.owner[j]] + in.clump_image[owner_i];
-              out.push_back({j, key, box.offset(stored_shift)});
-            }
-          }
-        }
-      }
-      std::sort(out.begin() + static_cast<std::ptrdiff_t>(row_begin), out.end(),
-                [](const Candidate& a, const Candidate& b) { return key_less(a.second, a.key, b.second, b.key); });
-      lens[i - begin] = static_cast<ContactId>(out.size() - row_begin);
-    }
-  });
+  const std::size_t chunks = (n + kCandidateChunk - 1) / kCandidateChunk;
+  CandidateRows rows;
+  rows.found.resize(chunks);
+  rows.row_len.resize(chunks);
+  for (std::size_t chunk = 0; chunk < chunks; ++chunk)
+    rows.row_len[chunk].assign(std::min(n, (chunk + 1) * kCandidateChunk) - chunk * kCandidateChunk, 0);
+  // Clumps of several elements on average are searched clump by clump first.
+  const bool by_clump = 2 * in.clump_image.size() <= n && search_by_clump(exec, in, box, skin, grid, rows);
+  if (!by_clump) search_by_element(exec, in, box, skin, max_radius, grid, rows);
 
   // Row offsets, then copy each chunk to its place.
   fresh.row_start.assign(n + 1, 0);
   for (std::size_t chunk = 0; chunk < chunks; ++chunk)
-    for (std::size_t k = 0; k < row_len[chunk].size(); ++k) fresh.row_start[chunk * kChunk + k + 1] = row_len[chunk][k];
+    for (std::size_t k = 0; k < rows.row_len[chunk].size(); ++k)
+      fresh.row_start[chunk * kCandidateChunk + k + 1] = rows.row_len[chunk][k];
   std::partial_sum(fresh.row_start.begin(), fresh.row_start.end(), fresh.row_start.begin());
   const std::size_t pairs = fresh.row_start[n];
   if (pairs >= std::numeric_limits<ContactId>::max())
@@ -244,14 +151,14 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
 
   const bool have_previous = previous.row_start.size() == n + 1;
   exec.for_each(chunks, 1, [&](std::size_t chunk) {
-    const std::size_t begin = chunk * kChunk;
-    const std::size_t end = std::min(n, begin + kChunk);
+    const std::size_t begin = chunk * kCandidateChunk;
+    const std::size_t end = std::min(n, begin + kCandidateChunk);
     std::size_t src = 0;
     for (std::size_t i = begin; i < end; ++i) {
       ContactId old = have_previous ? previous.row_start[i] : 0;
       const ContactId old_end = have_previous ? previous.row_start[i + 1] : 0;
       for (ContactId p = fresh.row_start[i]; p < fresh.row_start[i + 1]; ++p, ++src) {
-        const Candidate& c = found[chunk][src];
+        const Candidate& c = rows.found[chunk][src];
         fresh.first[p] = static_cast<ElementId>(i);
         fresh.second[p] = c.second;
         fresh.image_offset[p] = c.offset;

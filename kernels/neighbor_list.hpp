@@ -22,25 +22,46 @@ struct NeighborInput {
   std::span<const Image> clump_image;  // indexed by owner
 };
 
-/// Scratch and result of binning; kept between rebuilds to avoid reallocation.
-struct CellGrid {
+/// Points (elements, or clumps' bounding spheres) binned into a uniform grid.
+struct CellBins {
   Vec3 origin = Vec3::Zero();
   Vec3 cell_size = Vec3::Ones();
   std::array<int, 3> dims{1, 1, 1};
   std::array<int, 3> reach{1, 1, 1};      // neighbour-cell offsets searched per axis
-  std::vector<CellId> cell_of;            // per element
-  std::vector<Image> wrap;                // per element: periods subtracted to bin it
+  std::vector<CellId> cell_of;            // per point
+  std::vector<Image> wrap;                // per point: periods subtracted to bin it
   std::vector<std::uint32_t> cell_start;  // per cell + 1
-  std::vector<ElementId> sorted;          // element ids, by cell then id
+  std::vector<ElementId> sorted;          // point ids, by cell then id
   // Copies in `sorted` order, so the candidate search reads each cell's
-  // elements contiguously instead of gathering them by id.
+  // points contiguously instead of gathering them by id.
   std::vector<Vec3> sorted_position;  // wrapped into the box
   std::vector<double> sorted_radius;
   std::vector<ClumpId> sorted_owner;
 };
 
+/// Scratch of the contact search, kept between rebuilds to avoid reallocation:
+/// the element bins, and for clumps of several elements their bounding spheres
+/// and the bins of those.
+struct CellGrid : CellBins {
+  CellBins clump_bins;
+  std::vector<ElementId> clump_first;  // per clump: its elements are [first, first + count)
+  std::vector<std::uint32_t> clump_count;
+  std::vector<Vec3> clump_centre;  // bounding sphere, stored (unwrapped) coordinates
+  std::vector<double> clump_bound;
+  std::vector<ClumpId> clump_id;          // 0, 1, 2, ... (the bins' owners)
+  std::vector<std::uint32_t> near_start;  // per clump + 1: its nearby clumps in `near`
+  struct Near {
+    ClumpId clump;
+    Image shift;  // applied to the nearby clump's stored positions
+  };
+  std::vector<Near> near;
+
+  /// Bytes reserved by all of the above.
+  std::size_t reserved() const;
+};
+
 /// Bins elements into cells no smaller than min_cell_size.
-void bin_elements(const NeighborInput& in, const PeriodicBox& box, double min_cell_size, CellGrid& grid);
+void bin_elements(const NeighborInput& in, const PeriodicBox& box, double min_cell_size, CellBins& grid);
 
 /// Builds `fresh` from the current positions: all pairs with a gap below `skin`,
 /// history copied from `previous` where (first, second, image_key) matches. Of

@@ -35,9 +35,10 @@ struct Cloud {
   NeighborInput input() const { return {position, radius, owner, clump_image}; }
 };
 
-// Random spheres, some grouped into clumps of 2-3 consecutive elements;
-// positions partly outside the box (the detector must wrap them itself).
-Cloud make_cloud(std::size_t n, unsigned seed, double y_extent = 1.2e-3) {
+// Random spheres grouped into clumps of min_members to max_members consecutive
+// elements; positions partly outside the box (the detector must wrap them itself).
+Cloud make_cloud(std::size_t n, unsigned seed, double y_extent = 1.2e-3, unsigned min_members = 1,
+                 unsigned max_members = 3) {
   std::mt19937 gen(seed);
   Cloud c;
   const double r_max = 1.5e-4;
@@ -50,7 +51,7 @@ Cloud make_cloud(std::size_t n, unsigned seed, double y_extent = 1.2e-3) {
   const double lz = c.box.length(2);
   ClumpId owner = 0;
   while (c.position.size() < n) {
-    const std::size_t members = 1 + gen() % 3;
+    const std::size_t members = min_members + gen() % (max_members - min_members + 1);
     Image img = Image::Zero();
     img.x() = static_cast<std::int32_t>(gen() % 5) - 2;
     img.z() = static_cast<std::int32_t>(gen() % 5) - 2;
@@ -115,8 +116,8 @@ void expect_well_formed(const ContactStore& s, std::size_t n) {
   for (int v : seen) ASSERT_EQ(v, 1);
 }
 
-TEST(NeighborList, MatchesBruteForceOverAllPeriodicImages) {
-  const Cloud c = make_cloud(400, 7);
+// The list of `c` against the reference; returns the grid it was built with.
+CellGrid expect_matches_brute_force(const Cloud& c) {
   const Executor exec(1);
   CellGrid grid;
   ContactStore previous, fresh;
@@ -150,6 +151,41 @@ TEST(NeighborList, MatchesBruteForceOverAllPeriodicImages) {
   std::printf("%zu candidates over %zu pairs; up to %d images of one pair\n", want.size(), images.size(), most);
   EXPECT_GE(most, 3);
   EXPECT_GT(want.size(), 500u);
+  return grid;
+}
+
+TEST(NeighborList, MatchesBruteForceOverAllPeriodicImages) {
+  // Clumps of 1-3 elements.
+  expect_matches_brute_force(make_cloud(400, 7));
+}
+
+TEST(NeighborList, ElementSearchOfLoneSpheresMatchesBruteForce) {
+  const CellGrid grid = expect_matches_brute_force(make_cloud(400, 8, 1.2e-3, 1, 1));
+  EXPECT_TRUE(grid.clump_id.empty()) << "one element per clump: the search over element cells";
+}
+
+TEST(NeighborList, ClumpSearchMatchesBruteForce) {
+  // Clumps of 4-10 elements: searched by their bounding spheres first.
+  const CellGrid grid = expect_matches_brute_force(make_cloud(600, 9, 1.2e-3, 4, 10));
+  EXPECT_FALSE(grid.clump_id.empty()) << "clumps of several elements: the search over clump cells";
+  EXPECT_FALSE(grid.near.empty());
+}
+
+TEST(NeighborList, ClumpsWithScatteredElementIdsFallBackToElementSearch) {
+  Cloud c = make_cloud(600, 10, 1.2e-3, 4, 10);
+  // Reverse every other pair of neighbouring ids: the clumps' elements are no
+  // longer contiguous.
+  for (std::size_t e = 0; e + 1 < c.position.size(); e += 4) {
+    std::swap(c.position[e], c.position[e + 1]);
+    std::swap(c.radius[e], c.radius[e + 1]);
+    std::swap(c.owner[e], c.owner[e + 1]);
+  }
+  bool scattered = false;
+  for (std::size_t e = 2; e < c.owner.size(); ++e)
+    scattered |= c.owner[e] == c.owner[e - 2] && c.owner[e - 1] != c.owner[e];
+  ASSERT_TRUE(scattered);
+  const CellGrid grid = expect_matches_brute_force(c);
+  EXPECT_TRUE(grid.near.empty());
 }
 
 TEST(NeighborList, HistoryFollowsKeysAcrossRebuildAndWrap) {
@@ -192,8 +228,7 @@ TEST(NeighborList, HistoryFollowsKeysAcrossRebuildAndWrap) {
   EXPECT_EQ(second.size(), brute_force(c).size());
 }
 
-TEST(NeighborList, ListIsIdenticalForAnyThreadCount) {
-  const Cloud c = make_cloud(5000, 3, 15e-3);  // > 2048 elements: several chunks
+void expect_same_list_for_one_and_two_threads(const Cloud& c) {
   CellGrid g1, g2;
   ContactStore empty, one, two;
   build_contact_list(Executor(1), c.input(), c.box, c.skin, g1, empty, one);
@@ -207,6 +242,13 @@ TEST(NeighborList, ListIsIdenticalForAnyThreadCount) {
     ASSERT_EQ(one.image_key[p], two.image_key[p]);
     ASSERT_EQ(one.image_offset[p], two.image_offset[p]);
   }
+}
+
+TEST(NeighborList, ListIsIdenticalForAnyThreadCount) {
+  // > 2048 elements: several chunks; lone spheres and small clumps, then clumps of 4-10.
+  expect_same_list_for_one_and_two_threads(make_cloud(5000, 3, 15e-3, 1, 1));
+  expect_same_list_for_one_and_two_threads(make_cloud(5000, 3, 15e-3));
+  expect_same_list_for_one_and_two_threads(make_cloud(5000, 3, 15e-3, 4, 10));
 }
 
 }  // namespace

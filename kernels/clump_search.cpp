@@ -1,0 +1,146 @@
+// The candidate search over cells of clumps' bounding spheres: first the clumps
+// near each clump, then each element against the elements of those clumps whose
+// bounding sphere it can reach. For a library of ten-sphere grains whose largest
+// sphere is three times the mean, element cells sized for that sphere hold
+// dozens of elements each, most of them out of reach; clump cells hold a few.
+#include "kernels/candidate_search.hpp"
+
+#include <numeric>
+
+namespace regolith {
+namespace {
+
+// Derives each clump's element range from the owners; false if some clump's
+// elements are not contiguous.
+bool clump_ranges(std::span<const ClumpId> owner, std::size_t clumps, CellGrid& grid) {
+  grid.clump_first.assign(clumps, 0);
+  grid.clump_count.assign(clumps, 0);
+  for (std::size_t e = 0; e < owner.size(); ++e) {
+    const ClumpId o = owner[e];
+    if (o >= clumps) return false;
+    if (grid.clump_count[o] == 0)
+      grid.clump_first[o] = static_cast<ElementId>(e);
+    else if (grid.clump_first[o] + grid.clump_count[o] != e)
+      return false;
+    ++grid.clump_count[o];
+  }
+  return true;
+}
+
+constexpr std::size_t kClumpChunk = 512;
+
+}  // namespace
+
+bool search_by_clump(const Executor& exec, const NeighborInput& in, const PeriodicBox& box, double skin, CellGrid& grid,
+                     CandidateRows& rows) {
+  const std::size_t n = in.position.size();
+  const std::size_t clumps = in.clump_image.size();
+  if (!clump_ranges(in.owner, clumps, grid)) return false;
+
+  // Bounding spheres of the clumps that have elements, about their centroids
+  // in stored coordinates (a clump's elements are placed together, unwrapped).
+  grid.clump_centre.assign(clumps, Vec3::Zero());
+  grid.clump_bound.assign(clumps, 0.0);
+  grid.clump_id.clear();
+  for (std::size_t c = 0; c < clumps; ++c)
+    if (grid.clump_count[c] > 0) grid.clump_id.push_back(static_cast<ClumpId>(c));
+  exec.for_range(grid.clump_id.size(), kClumpChunk, [&](std::size_t b, std::size_t e) {
+    for (std::size_t k = b; k < e; ++k) {
+      const ClumpId c = grid.clump_id[k];
+      const ElementId first = grid.clump_first[c];
+      const ElementId last = first + grid.clump_count[c];
+      Vec3 centre = Vec3::Zero();
+      for (ElementId j = first; j < last; ++j) centre += in.position[j];
+      centre /= static_cast<double>(grid.clump_count[c]);
+      double bound = 0.0;
+      for (ElementId j = first; j < last; ++j) bound = std::max(bound, (in.position[j] - centre).norm() + in.radius[j]);
+      grid.clump_centre[c] = centre;
+      // A hair of margin: the bound must hold despite rounding.
+      grid.clump_bound[c] = bound * (1.0 + 1e-12);
+    }
+  });
+  double max_bound = 0.0;
+  for (double r : grid.clump_bound) max_bound = std::max(max_bound, r);
+  std::vector<Vec3> centres(grid.clump_id.size());
+  std::vector<double> bounds(grid.clump_id.size());
+  for (std::size_t k = 0; k < grid.clump_id.size(); ++k) {
+    centres[k] = grid.clump_centre[grid.clump_id[k]];
+    bounds[k] = grid.clump_bound[grid.clump_id[k]];
+  }
+  CellBins& bins = grid.clump_bins;
+  bin_elements(NeighborInput{centres, bounds, grid.clump_id, in.clump_image}, box, 2.0 * max_bound + skin, bins);
+
+  // The clumps near each clump, both ways round, with the image shift that
+  // brings the nearby one's stored positions next to this one's.
+  const std::size_t binned = grid.clump_id.size();
+  const std::size_t clump_chunks = (binned + kClumpChunk - 1) / kClumpChunk;
+  std::vector<std::vector<CellGrid::Near>> near(clump_chunks);
+  grid.near_start.assign(clumps + 1, 0);
+  exec.for_each(clump_chunks, 1, [&](std::size_t chunk) {
+    std::array<std::vector<AxisStep>, 3> steps;
+    const std::size_t end = std::min(binned, (chunk + 1) * kClumpChunk);
+    for (std::size_t k = chunk * kClumpChunk; k < end; ++k) {
+      const ClumpId a = grid.clump_id[k];
+      const Vec3 xa = centres[k] - box.offset(bins.wrap[k]);
+      const std::size_t before = near[chunk].size();
+      for_each_cell_within(bins, box, bins.cell_of[k], xa, bounds[k] + max_bound + skin, steps,
+                           [&](std::size_t id, const Image& shift, const Vec3& image_shift) {
+                             for (std::size_t s = bins.cell_start[id]; s < bins.cell_start[id + 1]; ++s) {
+                               const ClumpId b = bins.sorted_owner[s];
+                               if (b == a) continue;
+                               const double reach = bounds[k] + bins.sorted_radius[s] + skin;
+                               if ((bins.sorted_position[s] + image_shift - xa).squaredNorm() >= reach * reach)
+                                 continue;
+                               near[chunk].push_back({b, shift - bins.wrap[bins.sorted[s]] + bins.wrap[k]});
+                             }
+                           });
+      grid.near_start[a + 1] = static_cast<std::uint32_t>(near[chunk].size() - before);
+    }
+  });
+  std::partial_sum(grid.near_start.begin(), grid.near_start.end(), grid.near_start.begin());
+  grid.near.resize(grid.near_start[clumps]);
+  for (std::size_t chunk = 0; chunk < clump_chunks; ++chunk) {
+    // A chunk holds its clumps' entries in bin order, which is clump id order.
+    auto from = near[chunk].begin();
+    const std::size_t end = std::min(binned, (chunk + 1) * kClumpChunk);
+    for (std::size_t k = chunk * kClumpChunk; k < end; ++k) {
+      const ClumpId a = grid.clump_id[k];
+      const std::uint32_t count = grid.near_start[a + 1] - grid.near_start[a];
+      std::copy_n(from, count, grid.near.begin() + grid.near_start[a]);
+      from += count;
+    }
+  }
+
+  // Each element against the elements of its clump's nearby clumps.
+  exec.for_each(rows.found.size(), 1, [&](std::size_t chunk) {
+    auto& out = rows.found[chunk];
+    auto& lens = rows.row_len[chunk];
+    const std::size_t begin = chunk * kCandidateChunk;
+    const std::size_t end = std::min(n, begin + kCandidateChunk);
+    for (std::size_t i = begin; i < end; ++i) {
+      const ClumpId a = in.owner[i];
+      const Vec3 xi = in.position[i];
+      const double radius_i = in.radius[i];
+      const std::size_t row_begin = out.size();
+      for (std::uint32_t q = grid.near_start[a]; q < grid.near_start[a + 1]; ++q) {
+        const auto [b, shift] = grid.near[q];
+        const ElementId last = grid.clump_first[b] + grid.clump_count[b];
+        if (last <= i + 1) continue;  // only j > i
+        const Vec3 offset = box.offset(shift);
+        const double bound_reach = radius_i + grid.clump_bound[b] + skin;
+        if ((grid.clump_centre[b] + offset - xi).squaredNorm() >= bound_reach * bound_reach) continue;
+        const Image key = shift - in.clump_image[b] + in.clump_image[a];
+        for (ElementId j = std::max<ElementId>(grid.clump_first[b], static_cast<ElementId>(i + 1)); j < last; ++j) {
+          const double reach = radius_i + in.radius[j] + skin;
+          if ((in.position[j] + offset - xi).squaredNorm() >= reach * reach) continue;
+          out.push_back({j, key, offset});
+        }
+      }
+      sort_row(out, row_begin);
+      lens[i - begin] = static_cast<ContactId>(out.size() - row_begin);
+    }
+  });
+  return true;
+}
+
+}  // namespace regolith
