@@ -46,11 +46,7 @@ double kick_drift_place(const Executor& exec, ClumpStore& clumps, ElementStore& 
                         double dt, std::span<const Vec3> reference) {
   return exec.chunked_reduce(
       clumps.size(), 0.0,
-      [&](std::size_t c) {
-        half_kick_clump(clumps, c, gravity, h);
-        drift_clump(clumps, c, dt);
-        return place_clump_elements(clumps, c, elements, reference);
-      },
+      [&](std::size_t c) { return kick_drift_place_clump(clumps, c, elements, gravity, h, dt, reference); },
       [](double a, double b) { return std::max(a, b); }, 1024);
 }
 

@@ -31,6 +31,15 @@ inline Quat cayley_step(const Quat& orientation, const Vec3& body_omega, double 
 /// Torque-free rotation over dt: updates q and the body-frame angular momentum.
 void rotate_free(Quat& orientation, Vec3& body_angular_momentum, const Vec3& inertia, double dt);
 
+/// The angular half kick of a body with unequal principal moments, given
+/// r = R(q): L += T h, returned as the new world-frame angular velocity.
+inline Vec3 kicked_angular_velocity(const Mat3& r, const Vec3& inertia, const Vec3& omega, const Vec3& torque,
+                                    double h) {
+  const Vec3 body_l = inertia.cwiseProduct(r.transpose() * omega);
+  const Vec3 l = r * body_l + torque * h;
+  return r * (r.transpose() * l).cwiseQuotient(inertia);
+}
+
 /// One clump's half kick: v += (F/m + g) h, L += T h (nothing for a fixed clump).
 inline void half_kick_clump(ClumpStore& clumps, std::size_t c, const Vec3& gravity, double h) {
   if (clumps.fixed[c]) return;
@@ -40,10 +49,19 @@ inline void half_kick_clump(ClumpStore& clumps, std::size_t c, const Vec3& gravi
     clumps.angular_velocity[c] += clumps.torque[c] * (h / inertia.x());
     return;
   }
-  const Mat3 r = clumps.orientation[c].toRotationMatrix();
-  const Vec3 body_l = inertia.cwiseProduct(r.transpose() * clumps.angular_velocity[c]);
-  const Vec3 l = r * body_l + clumps.torque[c] * h;
-  clumps.angular_velocity[c] = r * (r.transpose() * l).cwiseQuotient(inertia);
+  clumps.angular_velocity[c] = kicked_angular_velocity(clumps.orientation[c].toRotationMatrix(), inertia,
+                                                       clumps.angular_velocity[c], clumps.torque[c], h);
+}
+
+/// The free rotation over dt of a body with unequal principal moments, given
+/// r0 = R(q); returns R of the new orientation.
+inline Mat3 drift_rotation(ClumpStore& clumps, std::size_t c, const Mat3& r0, double dt) {
+  const Vec3& inertia = clumps.inertia[c];
+  Vec3 body_l = inertia.cwiseProduct(r0.transpose() * clumps.angular_velocity[c]);
+  rotate_free(clumps.orientation[c], body_l, inertia, dt);
+  const Mat3 r1 = clumps.orientation[c].toRotationMatrix();
+  clumps.angular_velocity[c] = r1 * body_l.cwiseQuotient(inertia);
+  return r1;
 }
 
 /// One clump's drift: x += v dt and the free rotation over dt (nothing for a fixed clump).
@@ -56,29 +74,50 @@ inline void drift_clump(ClumpStore& clumps, std::size_t c, double dt) {
     clumps.orientation[c] = cayley_step(clumps.orientation[c], body_omega, dt);
     return;
   }
-  const Mat3 r0 = clumps.orientation[c].toRotationMatrix();
-  Vec3 body_l = inertia.cwiseProduct(r0.transpose() * clumps.angular_velocity[c]);
-  rotate_free(clumps.orientation[c], body_l, inertia, dt);
-  clumps.angular_velocity[c] = clumps.orientation[c].toRotationMatrix() * body_l.cwiseQuotient(inertia);
+  drift_rotation(clumps, c, clumps.orientation[c].toRotationMatrix(), dt);
 }
 
-/// One clump's element positions, x = X + R b; returns the largest squared
-/// distance of its elements from `reference` (the positions at the last rebuild).
-inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, ElementStore& elements,
+/// One clump's element positions, x = X + R b with r = R(q); returns the largest
+/// squared distance of its elements from `reference` (the positions at the last rebuild).
+inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, const Mat3& r, ElementStore& elements,
                                    std::span<const Vec3> reference) {
-  const ElementId first = clumps.first_element[c];
-  const ElementId end = first + clumps.element_count[c];
   double moved = 0.0;
-  if (end == first + 1 && elements.body_offset[first].isZero()) {  // a sphere centred on its clump
-    elements.position[first] = clumps.position[c];
-    return (elements.position[first] - reference[first]).squaredNorm();
-  }
-  const Mat3 r = clumps.orientation[c].toRotationMatrix();
-  for (ElementId e = first; e < end; ++e) {
+  const ElementId first = clumps.first_element[c];
+  for (ElementId e = first; e < first + clumps.element_count[c]; ++e) {
     elements.position[e] = clumps.position[c] + r * elements.body_offset[e];
     moved = std::max(moved, (elements.position[e] - reference[e]).squaredNorm());
   }
   return moved;
+}
+
+/// The same, computing R(q) unless the clump is a sphere centred on its clump.
+inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, ElementStore& elements,
+                                   std::span<const Vec3> reference) {
+  const ElementId first = clumps.first_element[c];
+  if (clumps.element_count[c] == 1 && elements.body_offset[first].isZero()) {
+    elements.position[first] = clumps.position[c];
+    return (elements.position[first] - reference[first]).squaredNorm();
+  }
+  return place_clump_elements(clumps, c, clumps.orientation[c].toRotationMatrix(), elements, reference);
+}
+
+/// Half kick, drift and placement of one clump: the arithmetic of
+/// half_kick_clump, drift_clump and place_clump_elements in turn, with R(q)
+/// computed twice instead of four times for a body with unequal moments.
+inline double kick_drift_place_clump(ClumpStore& clumps, std::size_t c, ElementStore& elements, const Vec3& gravity,
+                                     double h, double dt, std::span<const Vec3> reference) {
+  if (clumps.fixed[c] || isotropic(clumps.inertia[c])) {
+    half_kick_clump(clumps, c, gravity, h);
+    drift_clump(clumps, c, dt);
+    return place_clump_elements(clumps, c, elements, reference);
+  }
+  clumps.velocity[c] += (clumps.force[c] / clumps.mass[c] + gravity) * h;
+  const Mat3 r0 = clumps.orientation[c].toRotationMatrix();
+  clumps.angular_velocity[c] =
+      kicked_angular_velocity(r0, clumps.inertia[c], clumps.angular_velocity[c], clumps.torque[c], h);
+  clumps.position[c] += clumps.velocity[c] * dt;
+  const Mat3 r1 = drift_rotation(clumps, c, r0, dt);
+  return place_clump_elements(clumps, c, r1, elements, reference);
 }
 
 /// v += (F/m + g) h, L += T h, for every clump that is not fixed.

@@ -21,7 +21,7 @@ MemoryUse Simulation::memory_use() const {
   const ClumpStore& c = clumps_;
   m.clumps = reserved_bytes(c.position, c.orientation, c.velocity, c.angular_velocity, c.mass, c.inertia, c.force,
                             c.torque, c.fixed, c.shape, c.first_element, c.element_count, c.image);
-  m.walls = reserved_bytes(wall_force_, wall_torque_, wall_history_, wall_slot_live_, wall_active_);
+  m.walls = reserved_bytes(wall_force_, wall_torque_, wall_history_, wall_slot_live_, near_walls_, wall_active_);
   m.contacts = contact_bytes(contacts_);
   m.spare_contacts = contact_bytes(spare_contacts_);
   m.grid = grid_.reserved();

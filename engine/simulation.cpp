@@ -227,7 +227,21 @@ void Simulation::rebuild_contacts() {
   build_contact_list(exec_, in, box_, skin_ + neck_reach_, grid_, contacts_, spare_contacts_);
   std::swap(contacts_, spare_contacts_);
   position_at_rebuild_ = elements_.position;
+  find_near_walls();
   ++rebuilds_;
+}
+
+void Simulation::find_near_walls() {
+  // Until the next rebuild every element stays within skin/2 of where it is now.
+  const std::size_t n = elements_.size();
+  near_walls_.resize(n);
+  exec_.for_each(n, 4096, [&](std::size_t e) {
+    std::uint32_t near = 0;
+    for (std::size_t w = 0; w < walls_.size() && w < 32; ++w)
+      if (wall_slot_live_[w * n + e] || walls_[w].may_touch(elements_.position[e], elements_.radius[e], skin_))
+        near |= std::uint32_t{1} << w;
+    near_walls_[e] = near;
+  });
 }
 
 void Simulation::update_wall_activity() {
@@ -292,7 +306,11 @@ bool Simulation::finish_step(double dt) {
         // A slot known to be zero, of an element still apart from its wall, is
         // left alone: adding its zeros would not change f or t (they start at
         // +0 and so never hold -0), and rewriting them costs memory traffic.
+        // Walls out of the element's reach until the next rebuild are skipped
+        // too: their slots are known to be zero.
+        const std::uint32_t near = near_walls_[e];
         for (std::size_t k = 0; k < count; ++k) {
+          if (on[k] < 32 && !((near >> on[k]) & 1)) continue;
           const std::size_t slot = on[k] * n + e;
           ContactGeometry g;
           if (!wall_slot_live_[slot] && !walls_[on[k]].touch(body.element_position[e], body.element_radius[e], g))
@@ -407,6 +425,7 @@ void Simulation::restore_dynamic_state(DynamicState s) {
   wall_torque_ = std::move(s.wall_torque);
   wall_history_ = std::move(s.wall_history);
   wall_slot_live_.assign(wall_history_.size(), 1);
+  near_walls_.assign(elements_.size(), ~std::uint32_t{0});
   wall_active_ = std::move(s.wall_active);
   for (std::size_t w = 0; w < walls_.size(); ++w) walls_[w].remove_at = s.wall_remove_at[w];
 }

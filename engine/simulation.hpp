@@ -117,6 +117,7 @@ class Simulation {
   void compute_contact_forces(double elapsed);
   /// Marks walls active or removed at time_, releasing the history of a wall just removed.
   void update_wall_activity();
+  void find_near_walls();
   /// The end of a step for contact model Model (false, doing nothing, if that is
   /// not this simulation's model): wall contacts, sums to elements and clumps and
   /// the closing half kick in one pass over clumps.
@@ -149,6 +150,10 @@ class Simulation {
   // from the wall at its last evaluation), so the fused pass neither rewrites
   // nor adds it. Conservatively 1 after any path that does not keep it.
   std::vector<std::uint8_t> wall_slot_live_;
+  // Per element, bit w (walls 0-31): the element may touch wall w before the
+  // next rebuild, or its slot is live; the fused pass skips the other walls.
+  // Conservatively all ones after any path that does not keep it.
+  std::vector<std::uint32_t> near_walls_;
   std::vector<std::uint8_t> wall_active_;
 
   StabilityLimit stability_;

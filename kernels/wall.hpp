@@ -49,6 +49,17 @@ struct Wall {
     g = {to_rim / dist, r - dist};
     return true;
   }
+
+  /// False only if a sphere (centre x, radius r) that moves less than `margin`
+  /// cannot touch this wall: touching needs the centre within r of the plane's
+  /// near side (unbounded) or of the plate's rectangle (bounded).
+  bool may_touch(const Vec3& x, double r, double margin) const {
+    const double height = (x - point).dot(normal);
+    const double reach = r + margin;
+    if (!bounded()) return height < reach;
+    const Vec3 foot = x - height * normal;
+    return (foot.cwiseMax(lo).cwiseMin(hi) - x).squaredNorm() < reach * reach;
+  }
 };
 
 }  // namespace regolith
