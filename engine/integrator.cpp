@@ -47,7 +47,9 @@ double kick_drift_place(const Executor& exec, ClumpStore& clumps, ElementStore& 
   return exec.chunked_reduce(
       clumps.size(), 0.0,
       [&](std::size_t c) { return kick_drift_place_clump(clumps, c, elements, gravity, h, dt, reference); },
-      [](double a, double b) { return std::max(a, b); }, 1024);
+      // A max is exact in any association, so small chunks (work for both
+      // threads with a few thousand clumps) give the same result as large ones.
+      [](double a, double b) { return std::max(a, b); }, 256);
 }
 
 }  // namespace regolith

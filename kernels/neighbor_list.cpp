@@ -144,10 +144,8 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
   size_for_overwrite(fresh.image_offset, pairs);
   size_for_overwrite(fresh.image_key, pairs);
   size_for_overwrite(fresh.history, pairs);
-  for (auto* out : {&fresh.force_on_first, &fresh.torque_on_first, &fresh.torque_on_second}) {
+  for (auto* out : {&fresh.force_on_first, &fresh.torque_on_first, &fresh.torque_on_second})
     size_for_overwrite(*out, pairs);
-    std::fill(out->begin(), out->end(), Vec3::Zero());
-  }
 
   const bool have_previous = previous.row_start.size() == n + 1;
   exec.for_each(chunks, 1, [&](std::size_t chunk) {
@@ -167,6 +165,11 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
         while (old < old_end && key_less(previous.second[old], previous.image_key[old], c.second, c.key)) ++old;
         const bool same = old < old_end && !key_less(c.second, c.key, previous.second[old], previous.image_key[old]);
         fresh.history[p] = same ? previous.history[old] : ContactHistory{};
+        // Zero until the next pair pass writes them (in this parallel pass, not
+        // a serial fill: a rebuild can come every few steps).
+        fresh.force_on_first[p].setZero();
+        fresh.torque_on_first[p].setZero();
+        fresh.torque_on_second[p].setZero();
       }
     }
   });
