@@ -19,7 +19,8 @@ set(REGOLITH_TEST_TOPICS
     test_heap_profile
     test_collapse_scenario
     test_diagnosis_fit
-    test_contact_terms)
+    test_contact_terms
+    test_skin_invariance)
 
 foreach(topic IN LISTS REGOLITH_TEST_TOPICS)
   add_executable(${topic} ${topic}.cpp)

@@ -1,0 +1,106 @@
+// The Verlet skin is a performance setting only. Without periodic axes (where
+// clumps are wrapped at rebuilds), runs with a thin and a thick skin must be
+// bitwise identical: the contact list holds every touching pair either way
+// (apart pairs add exact zeros), and the fused wall pass skips only walls an
+// element cannot reach before the next rebuild. Clumps of four spheres take
+// the clump-first contact search; the box has plain walls and a bounded plate.
+#include "support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <random>
+
+namespace regolith::test {
+namespace {
+
+double uniform(std::mt19937& gen, double lo, double hi) {
+  return lo + (hi - lo) * (static_cast<double>(gen()) / 4294967296.0);
+}
+
+struct RunResult {
+  ClumpStore clumps;
+  std::uint64_t rebuilds = 0;
+  std::size_t wall_touches = 0;  // samples (every 100 steps) x elements with a force
+};
+
+RunResult run_box(double skin) {
+  SimulationParams p = quiet_params(2.0e-7, table3_contact());
+  p.gravity = Vec3(0.0, 0.0, -9.81);
+  p.skin = skin;
+  QuietSimulation q(p);
+  Simulation& sim = q.sim;
+  const double r = 3.0e-5;
+  const std::array<Vec3, 4> c{Vec3(0.0, 0.0, 0.0), Vec3(1.6 * r, 0.0, 0.0), Vec3(0.0, 1.5 * r, 0.0),
+                              Vec3(0.0, 0.0, 1.4 * r)};
+  const std::array<double, 4> rad{r, 0.8 * r, 0.7 * r, 0.6 * r};
+  const TemplateId shape = sim.add_template(ClumpTemplate::from_spheres(c, rad, kDensity));
+
+  const double side = 1.5e-3;
+  auto wall = [&](const char* name, const Vec3& point, const Vec3& normal) {
+    Wall w;
+    w.name = name;
+    w.point = point;
+    w.normal = normal;
+    return w;
+  };
+  sim.add_wall(wall("floor", Vec3::Zero(), Vec3::UnitZ()));
+  sim.add_wall(wall("x0", Vec3::Zero(), Vec3::UnitX()));
+  sim.add_wall(wall("x1", Vec3(side, 0.0, 0.0), -Vec3::UnitX()));
+  sim.add_wall(wall("y0", Vec3::Zero(), Vec3::UnitY()));
+  sim.add_wall(wall("y1", Vec3(0.0, side, 0.0), -Vec3::UnitY()));
+  // A shelf: a plate across part of the box, hit from above and at its rim.
+  Wall shelf = wall("shelf", Vec3(0.0, 0.0, 0.35 * side), Vec3::UnitZ());
+  shelf.lo = Vec3(0.0, 0.0, 0.35 * side);
+  shelf.hi = Vec3(0.45 * side, side, 0.35 * side);
+  sim.add_wall(shelf);
+
+  std::mt19937 gen(17);
+  const double a = 5.0 * r;
+  for (int k = 0; k < 6; ++k)
+    for (int j = 0; j < 6; ++j)
+      for (int i = 0; i < 6; ++i) {
+        ClumpInit init = at(Vec3((i + 1.0) * a * 1.3, (j + 1.0) * a * 1.3, 0.45 * side + (k + 0.5) * a),
+                            Vec3(uniform(gen, -0.3, 0.3), uniform(gen, -0.3, 0.3), uniform(gen, -0.3, 0.3)),
+                            Vec3(uniform(gen, -2e3, 2e3), uniform(gen, -2e3, 2e3), uniform(gen, -2e3, 2e3)));
+        init.orientation =
+            Quat(uniform(gen, -1.0, 1.0), uniform(gen, -1.0, 1.0), uniform(gen, -1.0, 1.0), uniform(gen, -1.0, 1.0))
+                .normalized();
+        sim.add_clump(shape, init);
+      }
+  sim.initialize();
+  RunResult out;
+  for (int s = 0; s < 200; ++s) {
+    sim.step(100);
+    for (std::size_t e = 0; e < sim.elements().size(); ++e) {
+      // Pair or wall contact.
+      out.wall_touches += sim.elements().force[e].squaredNorm() > 0.0;
+    }
+  }
+  out.clumps = sim.clumps();
+  out.rebuilds = sim.rebuilds();
+  return out;
+}
+
+TEST(SkinInvariance, ThinAndThickSkinGiveBitwiseTheSameRunWithoutPeriodicAxes) {
+  const RunResult thin = run_box(1.0e-6);
+  const RunResult thick = run_box(2.0e-5);
+  std::printf("rebuilds: thin skin %llu, thick skin %llu; element-steps with a force %zu\n",
+              static_cast<unsigned long long>(thin.rebuilds), static_cast<unsigned long long>(thick.rebuilds),
+              thin.wall_touches);
+  // The set-up must exercise what it claims: many more rebuilds with the thin
+  // skin, and contacts throughout.
+  EXPECT_GT(thin.rebuilds, 4 * thick.rebuilds);
+  EXPECT_GT(thin.wall_touches, 300u);
+  EXPECT_EQ(thin.wall_touches, thick.wall_touches);
+  for (std::size_t k = 0; k < thin.clumps.size(); ++k) {
+    ASSERT_EQ(thin.clumps.position[k], thick.clumps.position[k]) << "clump " << k;
+    ASSERT_EQ(thin.clumps.velocity[k], thick.clumps.velocity[k]) << "clump " << k;
+    ASSERT_EQ(thin.clumps.angular_velocity[k], thick.clumps.angular_velocity[k]) << "clump " << k;
+    ASSERT_EQ(thin.clumps.orientation[k].coeffs(), thick.clumps.orientation[k].coeffs()) << "clump " << k;
+  }
+}
+
+}  // namespace
+}  // namespace regolith::test
