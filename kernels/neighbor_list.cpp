@@ -118,7 +118,6 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
     throw std::runtime_error("contact detection: too many elements (" + std::to_string(n) + ")");
   double max_radius = 0.0;
   for (double r : in.radius) max_radius = std::max(max_radius, r);
-  bin_elements(in, box, 2.0 * max_radius + skin, grid);
 
   const std::size_t chunks = (n + kCandidateChunk - 1) / kCandidateChunk;
   CandidateRows rows;
