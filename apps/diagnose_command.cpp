@@ -12,6 +12,7 @@
 #include "engine/diagnosis_fit.hpp"
 #include "engine/parallel.hpp"
 #include "engine/scenario_keys.hpp"
+#include "engine/simulation.hpp"
 
 #include <atomic>
 #include <cmath>
@@ -223,7 +224,7 @@ int diagnose_command(const DiagnoseOptions& o, const CommonOptions& common) {
     ov.push_back("seed=" + std::to_string(base.seed + static_cast<std::uint64_t>(repeat)));
     CollapseJob job;
     job.scenario = resolve_collapse_scenario(o.scenario, o.preset, ov);
-    std::string text;
+    std::string text = "results_revision=" + std::to_string(kResultsRevision) + "\n";
     for (const auto& [k, v] : collapse_keys(job.scenario)) text += k + "=" + v + "\n";
     job.out = o.out / "runs" / hash_name(text);
     job.label = c.name + (key.empty() ? "" : " " + key + "=" + value) + " seed+" + std::to_string(repeat);

@@ -130,9 +130,11 @@ void BM_Integration(benchmark::State& state) {
   ClumpStore clumps = sim.clumps();
   ElementStore elements = sim.elements();
   const std::vector<Vec3> reference = elements.position;
+  const std::vector<double> margin(clumps.size(), 0.5 * sim.skin());
   const double dt = sim.params().time_step;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(kick_drift_place(exec, clumps, elements, sim.params().gravity, 0.5 * dt, dt, reference));
+    benchmark::DoNotOptimize(
+        kick_drift_place(exec, clumps, elements, sim.params().gravity, 0.5 * dt, dt, reference, margin));
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * sim.elements().size()));
   counters(state, sim);

@@ -11,7 +11,7 @@
 namespace regolith {
 namespace {
 
-constexpr char kMagic[8] = {'R', 'G', 'L', 'C', 'K', 'P', 'T', '1'};
+constexpr char kMagic[8] = {'R', 'G', 'L', 'C', 'K', 'P', 'T', '2'};
 constexpr std::uint32_t kByteOrderMark = 0x01020304u;
 
 struct Writer {
@@ -74,6 +74,7 @@ void each_array(Io& io, State& s) {
   io.vec(s.element_force);
   io.vec(s.element_torque);
   io.vec(s.position_at_rebuild);
+  io.vec(s.clump_margin);
   io.vec(s.contacts.first);
   io.vec(s.contacts.second);
   io.vec(s.contacts.image_offset);
@@ -120,8 +121,11 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
   Reader r{in, name};
   if (!in) r.fail("cannot open");
   char magic[sizeof kMagic];
-  if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic) != 0)
-    r.fail("not a regolith checkpoint (version 1)");
+  if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic - 1) != 0)
+    r.fail("not a regolith checkpoint");
+  if (magic[sizeof magic - 1] != kMagic[sizeof kMagic - 1])
+    r.fail(std::string("a checkpoint of version ") + magic[sizeof magic - 1] + "; this build reads version " +
+           kMagic[sizeof kMagic - 1] + " only (rerun the scenario from the start)");
   if (r.raw<std::uint32_t>() != kByteOrderMark) r.fail("written on a machine of another byte order");
   if (r.raw<std::uint32_t>() != sizeof(Vec3) || r.raw<std::uint32_t>() != sizeof(ContactHistory))
     r.fail("written by a build with another data layout");

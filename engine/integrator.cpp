@@ -42,14 +42,17 @@ void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore
   });
 }
 
-double kick_drift_place(const Executor& exec, ClumpStore& clumps, ElementStore& elements, const Vec3& gravity, double h,
-                        double dt, std::span<const Vec3> reference) {
+ListStaleness kick_drift_place(const Executor& exec, ClumpStore& clumps, ElementStore& elements, const Vec3& gravity,
+                               double h, double dt, std::span<const Vec3> reference, std::span<const double> margin) {
   return exec.chunked_reduce(
-      clumps.size(), 0.0,
-      [&](std::size_t c) { return kick_drift_place_clump(clumps, c, elements, gravity, h, dt, reference); },
-      // A max is exact in any association, so small chunks (work for both
-      // threads with a few thousand clumps) give the same result as large ones.
-      [](double a, double b) { return std::max(a, b); }, 256);
+      clumps.size(), ListStaleness{},
+      [&](std::size_t c) {
+        const double moved = std::sqrt(kick_drift_place_clump(clumps, c, elements, gravity, h, dt, reference));
+        return ListStaleness{moved - margin[c], -std::numeric_limits<double>::infinity(), moved - 2.0 * margin[c]};
+      },
+      // Exact in any association, so small chunks (work for both threads with
+      // a few thousand clumps) give the same result as large ones.
+      ListStaleness::merge, 256);
 }
 
 }  // namespace regolith

@@ -11,6 +11,8 @@
 #include "engine/element_store.hpp"
 #include "engine/parallel.hpp"
 
+#include <algorithm>
+#include <limits>
 #include <span>
 
 namespace regolith {
@@ -129,10 +131,28 @@ void drift(const Executor& exec, ClumpStore& clumps, double dt);
 /// Element positions from their clumps: x = X + R b.
 void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore& elements);
 
+/// How stale the contact list may be, from each clump's largest displacement d
+/// of an element since the last rebuild and its margin m (its share of the
+/// skin): the two largest d - m, and the largest d - 2 m. Two clumps have closed
+/// their gap by at most d_a + d_b, so the list holds every pair that can touch
+/// while pair_first + pair_second < 0; each element has moved less than twice
+/// its clump's margin while wall < 0.
+struct ListStaleness {
+  double pair_first = -std::numeric_limits<double>::infinity();
+  double pair_second = -std::numeric_limits<double>::infinity();
+  double wall = -std::numeric_limits<double>::infinity();
+  /// Exact in any association and order: only max and min.
+  static ListStaleness merge(const ListStaleness& a, const ListStaleness& b) {
+    return {std::max(a.pair_first, b.pair_first),
+            std::max(std::min(a.pair_first, b.pair_first), std::max(a.pair_second, b.pair_second)),
+            std::max(a.wall, b.wall)};
+  }
+};
+
 /// The first half of a step fused in one pass over clumps: half kick by h, drift
-/// by dt, element placement. Returns the largest squared displacement of an
-/// element from `reference` (exact: a max does not depend on the order).
-double kick_drift_place(const Executor& exec, ClumpStore& clumps, ElementStore& elements, const Vec3& gravity, double h,
-                        double dt, std::span<const Vec3> reference);
+/// by dt, element placement; measured against `reference` (the element
+/// positions at the last rebuild) and the clumps' margins.
+ListStaleness kick_drift_place(const Executor& exec, ClumpStore& clumps, ElementStore& elements, const Vec3& gravity,
+                               double h, double dt, std::span<const Vec3> reference, std::span<const double> margin);
 
 }  // namespace regolith

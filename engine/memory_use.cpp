@@ -17,10 +17,11 @@ std::size_t contact_bytes(const ContactStore& c) {
 MemoryUse Simulation::memory_use() const {
   MemoryUse m;
   const ElementStore& e = elements_;
-  m.elements = reserved_bytes(e.position, e.radius, e.owner, e.body_offset, e.force, e.torque, position_at_rebuild_);
+  m.elements = reserved_bytes(e.position, e.radius, e.owner, e.body_offset, e.force, e.torque, position_at_rebuild_,
+                              reach_radius_);
   const ClumpStore& c = clumps_;
   m.clumps = reserved_bytes(c.position, c.orientation, c.velocity, c.angular_velocity, c.mass, c.inertia, c.force,
-                            c.torque, c.fixed, c.shape, c.first_element, c.element_count, c.image);
+                            c.torque, c.fixed, c.shape, c.first_element, c.element_count, c.image, clump_margin_);
   m.walls = reserved_bytes(wall_force_, wall_torque_, wall_history_, wall_slot_live_, near_walls_, wall_active_);
   m.contacts = contact_bytes(contacts_);
   m.spare_contacts = contact_bytes(spare_contacts_);

@@ -16,7 +16,10 @@ struct SimulationParams {
   /// optional terms whose parameters are non-zero (rolling friction, cohesion).
   std::string contact_model = "auto";
   ContactParams contact{};  // Table 3 of the paper by default
-  /// Verlet skin, m. 0 picks 0.2 x the smallest element radius.
+  /// Verlet skin, m. 0 picks 0.2 x the smallest element radius. A pair is a
+  /// candidate while its gap is below the two clumps' margins: half the skin
+  /// each, raised for a fast clump at each rebuild to what it covers in 50 steps
+  /// (at most two skins).
   double skin = 0.0;
   /// Initial overlaps deeper than this fraction of the smaller radius are refused.
   double max_initial_overlap = 0.01;

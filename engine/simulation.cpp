@@ -210,6 +210,36 @@ void Simulation::check_initial_overlaps() const {
   }
 }
 
+namespace {
+// A fast clump's margin lasts this many steps at the speed it has at a rebuild,
+constexpr double kMarginSteps = 50.0;
+// up to this many skins.
+constexpr double kMaxMarginSkins = 2.0;
+}  // namespace
+
+void Simulation::set_clump_margins() {
+  // A clump's margin is its share of the cut-off beyond touching: a pair is a
+  // candidate while its gap is below the two margins. Half the skin each, or
+  // for a fast clump what it covers in kMarginSteps at its present speed (at
+  // most kMaxMarginSkins skins): a few falling or bouncing grains then last as
+  // many steps as the rest, and only the pairs around them grow.
+  const double base = 0.5 * skin_;
+  const double steps_time = kMarginSteps * params_.time_step;
+  clump_margin_.resize(clumps_.size());
+  exec_.for_each(clumps_.size(), 1024, [&](std::size_t c) {
+    double arm = 0.0;
+    for (ElementId e = clumps_.first_element[c]; e < clumps_.first_element[c] + clumps_.element_count[c]; ++e)
+      arm = std::max(arm, (elements_.position[e] - clumps_.position[c]).norm());
+    const double speed = clumps_.fixed[c] ? 0.0 : clumps_.velocity[c].norm() + clumps_.angular_velocity[c].norm() * arm;
+    clump_margin_[c] = std::clamp(speed * steps_time, base, kMaxMarginSkins * skin_);
+  });
+  // The search takes the cut-off as radii grown by the margins, and half the
+  // neck's reach on either side.
+  reach_radius_.resize(elements_.size());
+  for (std::size_t e = 0; e < elements_.size(); ++e)
+    reach_radius_[e] = elements_.radius[e] + clump_margin_[elements_.owner[e]] + 0.5 * neck_reach_;
+}
+
 void Simulation::rebuild_contacts() {
   // Bring clumps back into the periodic box; their image counts keep the
   // unwrapped positions (and with them the history keys) unchanged.
@@ -222,23 +252,32 @@ void Simulation::rebuild_contacts() {
     }
     place_elements(exec_, clumps_, elements_);
   }
-  const NeighborInput in{elements_.position, elements_.radius, elements_.owner, clumps_.image};
+  set_clump_margins();
+  const NeighborInput in{elements_.position, reach_radius_, elements_.owner, clumps_.image};
   hand_over_rebuilt_buffers(contacts_, spare_contacts_);
-  build_contact_list(exec_, in, box_, skin_ + neck_reach_, grid_, contacts_, spare_contacts_);
+  build_contact_list(exec_, in, box_, 0.0, grid_, contacts_, spare_contacts_);
   std::swap(contacts_, spare_contacts_);
   position_at_rebuild_ = elements_.position;
   find_near_walls();
   ++rebuilds_;
 }
 
+bool Simulation::list_may_be_stale(const ListStaleness& moved) const {
+  // With a hair of margin for the rounding of the displacements.
+  const double hair = 1e-9 * skin_;
+  return moved.pair_first + moved.pair_second >= -hair || moved.wall >= -hair;
+}
+
 void Simulation::find_near_walls() {
-  // Until the next rebuild every element stays within skin/2 of where it is now.
+  // Until the next rebuild every element stays within twice its clump's margin
+  // of where it is now.
   const std::size_t n = elements_.size();
   near_walls_.resize(n);
   exec_.for_each(n, 4096, [&](std::size_t e) {
+    const double margin = 2.0 * clump_margin_[elements_.owner[e]];
     std::uint32_t near = 0;
     for (std::size_t w = 0; w < walls_.size() && w < 32; ++w)
-      if (wall_slot_live_[w * n + e] || walls_[w].may_touch(elements_.position[e], elements_.radius[e], skin_))
+      if (wall_slot_live_[w * n + e] || walls_[w].may_touch(elements_.position[e], elements_.radius[e], margin))
         near |= std::uint32_t{1} << w;
     near_walls_[e] = near;
   });
@@ -327,14 +366,14 @@ bool Simulation::finish_step(double dt) {
 void Simulation::step(std::size_t count) {
   require(initialized_, "step: call initialize() first");
   const double dt = params_.time_step;
-  const double half_skin_sq = 0.25 * skin_ * skin_;
   const Vec3 gravity = params_.gravity;
   for (std::size_t k = 0; k < count; ++k) {
     // Half kick, drift and element placement in one pass over clumps; the same
     // arithmetic per clump as the separate passes, so the same bits.
-    const double moved = kick_drift_place(exec_, clumps_, elements_, gravity, 0.5 * dt, dt, position_at_rebuild_);
+    const ListStaleness moved =
+        kick_drift_place(exec_, clumps_, elements_, gravity, 0.5 * dt, dt, position_at_rebuild_, clump_margin_);
     time_ = static_cast<double>(steps_ + 1) * dt;
-    if (moved > half_skin_sq) rebuild_contacts();
+    if (list_may_be_stale(moved)) rebuild_contacts();
     model_->pair_pass(exec_, body_view(), params_.contact, dt, contacts_);
     update_wall_activity();
     // Wall contacts, sums to elements and clumps and the closing half kick in
@@ -379,6 +418,7 @@ DynamicState Simulation::dynamic_state() const {
                    elements_.force,
                    elements_.torque,
                    position_at_rebuild_,
+                   clump_margin_,
                    contacts_,
                    wall_force_,
                    wall_torque_,
@@ -398,10 +438,10 @@ void Simulation::restore_dynamic_state(DynamicState s) {
                     s.clump_angular_velocity.size() == nc && s.clump_force.size() == nc &&
                     s.clump_torque.size() == nc && s.clump_orientation.size() == nc && s.clump_fixed.size() == nc &&
                     s.clump_image.size() == nc && s.element_position.size() == ne && s.element_force.size() == ne &&
-                    s.element_torque.size() == ne && s.position_at_rebuild.size() == ne && s.wall_force.size() == nw &&
-                    s.wall_torque.size() == nw && s.wall_history.size() == nw &&
-                    s.wall_active.size() == walls_.size() && s.wall_remove_at.size() == walls_.size() &&
-                    s.contacts.row_start.size() == ne + 1;
+                    s.element_torque.size() == ne && s.position_at_rebuild.size() == ne &&
+                    s.clump_margin.size() == nc && s.wall_force.size() == nw && s.wall_torque.size() == nw &&
+                    s.wall_history.size() == nw && s.wall_active.size() == walls_.size() &&
+                    s.wall_remove_at.size() == walls_.size() && s.contacts.row_start.size() == ne + 1;
   require(fits, "restore_dynamic_state: the state has " + std::to_string(s.clump_position.size()) + " clumps and " +
                     std::to_string(s.element_position.size()) + " elements; this system has " + std::to_string(nc) +
                     " and " + std::to_string(ne));
@@ -420,6 +460,8 @@ void Simulation::restore_dynamic_state(DynamicState s) {
   elements_.force = std::move(s.element_force);
   elements_.torque = std::move(s.element_torque);
   position_at_rebuild_ = std::move(s.position_at_rebuild);
+  clump_margin_ = std::move(s.clump_margin);
+  reach_radius_.clear();  // only the rebuild reads it
   contacts_ = std::move(s.contacts);
   wall_force_ = std::move(s.wall_force);
   wall_torque_ = std::move(s.wall_torque);

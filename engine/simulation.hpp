@@ -25,6 +25,13 @@
 
 namespace regolith {
 
+/// Raised whenever a change to the engine alters the bits of a run from the same
+/// inputs (a different rebuild schedule, a different order of sums); caches of
+/// results key on it, so that they never mix runs of two revisions.
+inline constexpr int kResultsRevision = 2;
+
+struct ListStaleness;
+
 /// Thrown for a set-up that must not run (bad parameter, unstable time step,
 /// overlapping placement); the message names the parameter or the elements.
 struct SetupError : std::runtime_error {
@@ -52,6 +59,7 @@ struct DynamicState {
   std::vector<Image> clump_image;
   std::vector<Vec3> element_position, element_force, element_torque;
   std::vector<Vec3> position_at_rebuild;
+  std::vector<double> clump_margin;  // m, each clump's share of the cut-off at the last rebuild
   ContactStore contacts;
   std::vector<Vec3> wall_force, wall_torque;
   std::vector<ContactHistory> wall_history;
@@ -117,6 +125,8 @@ class Simulation {
   void compute_contact_forces(double elapsed);
   /// Marks walls active or removed at time_, releasing the history of a wall just removed.
   void update_wall_activity();
+  void set_clump_margins();
+  bool list_may_be_stale(const ListStaleness& moved) const;
   void find_near_walls();
   /// The end of a step for contact model Model (false, doing nothing, if that is
   /// not this simulation's model): wall contacts, sums to elements and clumps and
@@ -143,6 +153,8 @@ class Simulation {
   ContactStore spare_contacts_;
   CellGrid grid_;
   std::vector<Vec3> position_at_rebuild_;
+  std::vector<double> clump_margin_;  // m, per clump: its share of the list's cut-off beyond touching
+  std::vector<double> reach_radius_;  // m, per element: radius + margin, the search's input
 
   std::vector<Vec3> wall_force_, wall_torque_;
   std::vector<ContactHistory> wall_history_;

@@ -129,7 +129,7 @@ RollerRun roll(double skin, int steps) {
 
 TEST(History, TangentialForceIsContinuousAcrossContactListRebuilds) {
   const int steps = 6000;
-  const RollerRun often = roll(5.0e-8, steps);  // rebuilds every few steps
+  const RollerRun often = roll(1.0e-8, steps);  // rebuilds every few steps
   const RollerRun never = roll(1.0e-4, steps);  // the skin outlasts the run
   EXPECT_EQ(never.rebuilds, 1u) << "the reference run should keep its first contact list";
   EXPECT_GT(often.rebuilds, static_cast<std::uint64_t>(steps / 10));

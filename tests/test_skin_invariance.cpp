@@ -9,8 +9,10 @@
 #include <gtest/gtest.h>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <random>
+#include <vector>
 
 namespace regolith::test {
 namespace {
@@ -100,6 +102,82 @@ TEST(SkinInvariance, ThinAndThickSkinGiveBitwiseTheSameRunWithoutPeriodicAxes) {
     ASSERT_EQ(thin.clumps.angular_velocity[k], thick.clumps.angular_velocity[k]) << "clump " << k;
     ASSERT_EQ(thin.clumps.orientation[k].coeffs(), thick.clumps.orientation[k].coeffs()) << "clump " << k;
   }
+}
+
+// Rebuild schedule. Each clump has a margin, its share of the cut-off beyond
+// touching: half the skin, or for a fast clump what it covers in 50 steps at
+// its speed at the rebuild, at most two skins. The list goes stale when two
+// clumps may have closed their gap by their two margins, i.e. when the two
+// largest (displacement - margin) sum to zero or more.
+struct MoverRun {
+  std::uint64_t rebuilds = 0;
+  double travel = 0.0;        // of sphere 0, m
+  bool always_listed = true;  // every touching pair was in the list at every step
+  double speed_after = 0.0;   // x velocity of sphere 0 at the end
+};
+
+constexpr double kSkin = 1.0e-6;
+constexpr double kStep = 1.0e-7;
+
+// Spheres of radius r on a row along x, 10 r apart, moving along x at `speeds`
+// (no gravity, no walls).
+MoverRun run_movers(const std::vector<double>& speeds, std::size_t steps) {
+  SimulationParams p = quiet_params(kStep, table3_contact());
+  p.skin = kSkin;
+  QuietSimulation q(p);
+  Simulation& sim = q.sim;
+  const double r = 3.0e-5;
+  const TemplateId ball = sim.add_template(ClumpTemplate::sphere(r, kDensity));
+  for (std::size_t k = 0; k < speeds.size(); ++k)
+    sim.add_clump(ball, at(Vec3(10.0 * r * static_cast<double>(k), 0.0, 0.0), Vec3(speeds[k], 0.0, 0.0)));
+  sim.initialize();
+  const double x0 = sim.clumps().position[0].x();
+  MoverRun out;
+  for (std::size_t s = 0; s < steps; ++s) {
+    sim.step();
+    const auto& x = sim.elements().position;
+    for (ElementId a = 0; a < x.size(); ++a)
+      for (ElementId b = a + 1; b < x.size(); ++b)
+        if ((x[a] - x[b]).norm() < 2.0 * r && contacts_between(sim, a, b).empty()) out.always_listed = false;
+  }
+  out.rebuilds = sim.rebuilds();
+  out.travel = std::abs(sim.clumps().position[0].x() - x0);
+  out.speed_after = sim.clumps().velocity[0].x();
+  return out;
+}
+
+// One sphere moves among resting ones, whose margins are half the skin: the
+// list lasts until it has moved its own margin plus theirs. It moves less than
+// 200 um, so it does not reach the next sphere (gap 240 um).
+void expect_lone_mover_interval(double speed, double margin) {
+  const auto steps = static_cast<std::size_t>(200e-6 / (speed * kStep));
+  const MoverRun run = run_movers({speed, 0.0, 0.0}, steps);
+  const double per_rebuild = margin + 0.5 * kSkin;
+  std::printf("speed %.2f m/s: travel %.3g um, %llu rebuilds after the first, %.3g expected\n", speed, run.travel * 1e6,
+              static_cast<unsigned long long>(run.rebuilds - 1), run.travel / per_rebuild);
+  EXPECT_NEAR(static_cast<double>(run.rebuilds - 1), run.travel / per_rebuild, 1.0);
+  EXPECT_TRUE(run.always_listed);
+}
+
+TEST(RebuildSchedule, ASlowLoneMoverRebuildsOncePerSkinOfTravel) {
+  expect_lone_mover_interval(0.05, 0.5 * kSkin);  // 50 steps cover 0.25 um: the margin stays half the skin
+}
+
+TEST(RebuildSchedule, AFastLoneMoverGetsTheMarginItCoversInFiftySteps) {
+  expect_lone_mover_interval(0.3, 50.0 * kStep * 0.3);  // 1.5 um
+  expect_lone_mover_interval(1.0, 2.0 * kSkin);         // 5 um, capped at two skins
+}
+
+TEST(RebuildSchedule, TwoMoversHeadOnStayListedAndMeet) {
+  // Spheres 0 and 1 close head on at 2 x 0.15 m/s: their gap of 8 r = 240 um
+  // shuts after 8,000 steps, and the list must hold them before they touch.
+  const MoverRun run = run_movers({0.15, -0.15, 0.0}, 10000);
+  std::printf("%llu rebuilds after the first, speed after %.3g m/s\n",
+              static_cast<unsigned long long>(run.rebuilds - 1), run.speed_after);
+  EXPECT_TRUE(run.always_listed);
+  EXPECT_LT(run.speed_after, -0.05) << "sphere 0 should have bounced off sphere 1";
+  // Both close at once: a rebuild each time each has moved its margin (0.75 um).
+  EXPECT_GT(static_cast<double>(run.rebuilds - 1), 0.8 * 8000.0 * 0.15 * kStep / 0.75e-6);
 }
 
 }  // namespace
