@@ -10,7 +10,8 @@ set_target_properties(regolith_atomic_file PROPERTIES POSITION_INDEPENDENT_CODE 
 add_library(regolith_engine clump_template.cpp stability.cpp integrator.cpp simulation.cpp
             particle_csv.cpp scenario_keys.cpp run_scenario.cpp lattice_fill.cpp grain_library_templates.cpp
             collapse_scenario.cpp collapse_specimen.cpp random_placement.cpp heap_profile.cpp
-            checkpoint.cpp snapshot_writer.cpp collapse_run.cpp diagnosis_fit.cpp memory_use.cpp)
+            checkpoint.cpp snapshot_writer.cpp collapse_run.cpp diagnosis_fit.cpp memory_use.cpp
+            spatial_order.cpp)
 add_library(regolith::engine ALIAS regolith_engine)
 target_include_directories(regolith_engine PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>

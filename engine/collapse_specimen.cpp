@@ -4,6 +4,7 @@
 #include "engine/random.hpp"
 #include "engine/random_placement.hpp"
 #include "engine/scenario_keys.hpp"
+#include "engine/spatial_order.hpp"
 #include "engine/stability.hpp"
 #include "preprocessing/default_library.hpp"
 #include "preprocessing/grain_library.hpp"
@@ -192,12 +193,22 @@ CollapseSpecimen build_collapse_specimen(const CollapseScenario& s, int threads)
   box.height = box.floor + bounding_volume / (0.3 * out.width * out.depth);
   box.seed = s.seed + 1;
   const std::vector<Vec3> centres = place_spheres(box, bounding);
-  for (std::size_t k = 0; k < centres.size(); ++k) {
+  // Grains are added along a space-filling curve, not in the random order they
+  // were placed in, so that neighbours are near in memory (a grain's diameter per
+  // cell); library_index follows, so that it stays indexed by clump.
+  double bounding_sum = 0.0;
+  for (double r : bounding) bounding_sum += r;
+  const std::vector<std::size_t> order =
+      spatial_order(centres, 2.0 * bounding_sum / static_cast<double>(bounding.size()));
+  std::vector<std::size_t> drawn(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k) {
+    drawn[k] = out.library_index[order[k]];
     ClumpInit init;
-    init.position = centres[k];
+    init.position = centres[order[k]];
     init.orientation = rng.orientation();
-    sim->add_clump(ids[out.library_index[k]], init);
+    sim->add_clump(ids[drawn[k]], init);
   }
+  out.library_index = std::move(drawn);
   if (!floor_centres.empty()) {
     const TemplateId floor_sphere = sim->add_template(ClumpTemplate::sphere(floor_r, s.density));
     for (const Vec3& c : floor_centres) {

@@ -28,7 +28,7 @@ namespace regolith {
 /// Raised whenever a change to the engine alters the bits of a run from the same
 /// inputs (a different rebuild schedule, a different order of sums); caches of
 /// results key on it, so that they never mix runs of two revisions.
-inline constexpr int kResultsRevision = 2;
+inline constexpr int kResultsRevision = 3;
 
 struct ListStaleness;
 

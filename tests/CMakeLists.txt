@@ -20,7 +20,8 @@ set(REGOLITH_TEST_TOPICS
     test_collapse_scenario
     test_diagnosis_fit
     test_contact_terms
-    test_skin_invariance)
+    test_skin_invariance
+    test_spatial_order)
 
 foreach(topic IN LISTS REGOLITH_TEST_TOPICS)
   add_executable(${topic} ${topic}.cpp)

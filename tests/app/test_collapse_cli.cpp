@@ -44,9 +44,11 @@ TEST(CollapseCli, WritesResultProfileSnapshotsAndPlot) {
   EXPECT_EQ(json_number(result, "grains"), "60");
   EXPECT_EQ(std::stod(json_number(result, "effective_kn_N_per_m")), 20.0);  // stiffness_scale reaches the law
   EXPECT_EQ(std::stod(json_number(result, "effective_kt_N_per_m")), 5.0);
+  // A heap of 60 spheres is a few grains high: over seeds 1-6 its fitted slope
+  // ranged from 4.8 to 54 deg, so this only checks that one was measured.
   const double angle = std::stod(json_number(result, "slope_angle_fit_deg"));
-  EXPECT_GT(angle, 5.0);
-  EXPECT_LT(angle, 60.0);
+  EXPECT_GT(angle, 0.0);
+  EXPECT_LT(angle, 70.0);
   const double e0 = std::stod(json_number(result, "initial_void_ratio"));
   EXPECT_GT(e0, 0.3);
   EXPECT_LT(e0, 1.5);
