@@ -7,6 +7,7 @@
 #include "engine/contact_store.hpp"
 #include "engine/parallel.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -50,6 +51,35 @@ inline void sum_element(const ContactStore& contacts, const WallForces& walls, s
   torque = t;
 }
 
+/// The fused sums take a clump's elements in blocks of up to this many.
+inline constexpr std::uint32_t kSumBlock = 16;
+
+/// sum_element_pairs for the `size` consecutive elements from `block`, into
+/// f[k] and t[k]. Their rows, and their columns, are contiguous: one loop over
+/// each instead of two per element, whose trip counts (0 to 3 pairs for most
+/// elements of a clump, 0 to 6 for spheres) the branch predictor cannot learn. Each element still
+/// gets its row pairs, then its column pairs, in list order: the same sums.
+inline void sum_block_pairs(const ContactStore& contacts, ElementId block, std::uint32_t size,
+                            std::array<Vec3, kSumBlock>& f, std::array<Vec3, kSumBlock>& t) {
+  for (std::uint32_t k = 0; k < size; ++k) {
+    f[k].setZero();
+    t[k].setZero();
+  }
+  const ContactId row_end = contacts.row_start[block + size];
+  for (ContactId p = contacts.row_start[block]; p < row_end; ++p) {
+    const std::uint32_t k = contacts.first[p] - block;
+    f[k] += contacts.force_on_first[p];
+    t[k] += contacts.torque_on_first[p];
+  }
+  const ContactId column_end = contacts.column_start[block + size];
+  for (ContactId q = contacts.column_start[block]; q < column_end; ++q) {
+    const ContactId p = contacts.column_pairs[q];
+    const std::uint32_t k = contacts.second[p] - block;
+    f[k] -= contacts.force_on_first[p];
+    t[k] += contacts.torque_on_second[p];
+  }
+}
+
 void reduce_to_elements(const Executor& exec, const ContactStore& contacts, const WallForces& walls,
                         std::span<Vec3> element_force, std::span<Vec3> element_torque);
 
@@ -90,22 +120,35 @@ void reduce_to_clumps_fused(const Executor& exec, const ContactStore& contacts, 
   const std::span<const std::size_t> on =
       count <= few.size() ? std::span<const std::size_t>(few.data(), count) : std::span<const std::size_t>(many);
   exec.for_range(clump_force.size(), 1024, [&](std::size_t begin, std::size_t end) {
+    // Elements are summed in blocks of consecutive ids, across clumps (spheres
+    // are clumps of one), each block holding the elements up to the range's last.
+    const ElementId range_end = ranges.first_element[end - 1] + ranges.element_count[end - 1];
+    std::array<Vec3, kSumBlock> fe, te;
+    ElementId block = 0;
+    std::uint32_t size = 0;
     for (std::size_t c = begin; c < end; ++c) {
       Vec3 f = Vec3::Zero();
       Vec3 t = Vec3::Zero();
       const ElementId first = ranges.first_element[c];
       for (ElementId e = first; e < first + ranges.element_count[c]; ++e) {
-        if constexpr (std::is_same_v<std::decay_t<ElementWalls>, std::nullptr_t>) {
-          sum_element(contacts, walls, on, n, e, element_force[e], element_torque[e]);
-        } else {
-          Vec3 fe, te;
-          sum_element_pairs(contacts, e, fe, te);
-          element_walls(std::size_t{e}, fe, te);
-          element_force[e] = fe;
-          element_torque[e] = te;
+        if (e < block || e >= block + size) {
+          block = e;
+          size = std::min<std::uint32_t>(kSumBlock, std::max(range_end, e + 1) - e);
+          sum_block_pairs(contacts, block, size, fe, te);
         }
-        f += element_force[e];
-        t += (element_position[e] - clump_position[c]).cross(element_force[e]) + element_torque[e];
+        const std::uint32_t k = e - block;
+        if constexpr (std::is_same_v<std::decay_t<ElementWalls>, std::nullptr_t>) {
+          for (std::size_t w : on) {
+            fe[k] += walls.force[w * n + e];
+            te[k] += walls.torque[w * n + e];
+          }
+        } else {
+          element_walls(std::size_t{e}, fe[k], te[k]);
+        }
+        element_force[e] = fe[k];
+        element_torque[e] = te[k];
+        f += fe[k];
+        t += (element_position[e] - clump_position[c]).cross(fe[k]) + te[k];
       }
       clump_force[c] = f;
       clump_torque[c] = t;

@@ -21,7 +21,8 @@ set(REGOLITH_TEST_TOPICS
     test_diagnosis_fit
     test_contact_terms
     test_skin_invariance
-    test_spatial_order)
+    test_spatial_order
+    test_reduction)
 
 foreach(topic IN LISTS REGOLITH_TEST_TOPICS)
   add_executable(${topic} ${topic}.cpp)
