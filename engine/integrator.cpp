@@ -1,6 +1,7 @@
 #include "engine/integrator.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace regolith {
@@ -9,24 +10,58 @@ void half_kick(const Executor& exec, ClumpStore& clumps, const Vec3& gravity, do
   exec.for_each(clumps.size(), 1024, [&](std::size_t c) { half_kick_clump(clumps, c, gravity, h); });
 }
 
-void rotate_free(Quat& orientation, Vec3& body_l, const Vec3& inertia, double dt) {
+namespace {
+
+/// Clumps whose torque-free rotations kick_drift_place solves side by side.
+constexpr std::size_t kRotationLanes = 4;
+
+/// rotate_free for up to kRotationLanes bodies at once, each lane with exactly
+/// the arithmetic and the stopping rule of the one-body iteration: the lanes'
+/// fixed-point chains (a division, a cross product and a square root per
+/// iteration, each waiting on the last) are independent, so the core overlaps
+/// them instead of waiting on one.
+void rotate_free_lanes(std::size_t lanes, std::array<Quat*, kRotationLanes> orientation,
+                       std::array<Vec3, kRotationLanes>& body_l, const std::array<Vec3, kRotationLanes>& inertia,
+                       double dt) {
   // Implicit midpoint: l1 = l0 + dt * (m x I^-1 m), m = (l0 + l1) / 2, by fixed
   // point iteration (a contraction for |omega| dt << 1, as in any stable DEM step).
-  const Vec3 l0 = body_l;
-  Vec3 l1 = l0;
-  const double scale = l0.norm();
-  if (scale == 0.0) return;
-  Vec3 mid = l0;
-  for (int it = 0; it < 50; ++it) {
-    mid = 0.5 * (l0 + l1);
-    const Vec3 next = l0 + dt * mid.cross(mid.cwiseQuotient(inertia));
-    const double change = (next - l1).norm();
-    l1 = next;
-    if (change <= 1e-15 * scale) break;
+  std::array<Vec3, kRotationLanes> l0, l1;
+  std::array<double, kRotationLanes> scale{};
+  std::array<bool, kRotationLanes> iterating{};
+  bool any = false;
+  for (std::size_t k = 0; k < lanes; ++k) {
+    l0[k] = body_l[k];
+    l1[k] = l0[k];
+    scale[k] = l0[k].norm();
+    iterating[k] = scale[k] != 0.0;
+    any = any || iterating[k];
   }
-  mid = 0.5 * (l0 + l1);
-  orientation = cayley_step(orientation, mid.cwiseQuotient(inertia), dt);
-  body_l = l1;
+  for (int it = 0; it < 50 && any; ++it) {
+    any = false;
+    for (std::size_t k = 0; k < lanes; ++k) {
+      if (!iterating[k]) continue;
+      const Vec3 mid = 0.5 * (l0[k] + l1[k]);
+      const Vec3 next = l0[k] + dt * mid.cross(mid.cwiseQuotient(inertia[k]));
+      const double change = (next - l1[k]).norm();
+      l1[k] = next;
+      iterating[k] = !(change <= 1e-15 * scale[k]);  // NaN iterates on, as one body does
+      any = any || iterating[k];
+    }
+  }
+  for (std::size_t k = 0; k < lanes; ++k) {
+    if (scale[k] == 0.0) continue;
+    const Vec3 mid = 0.5 * (l0[k] + l1[k]);
+    *orientation[k] = cayley_step(*orientation[k], mid.cwiseQuotient(inertia[k]), dt);
+    body_l[k] = l1[k];
+  }
+}
+
+}  // namespace
+
+void rotate_free(Quat& orientation, Vec3& body_l, const Vec3& inertia, double dt) {
+  std::array<Vec3, kRotationLanes> l{body_l};
+  rotate_free_lanes(1, {&orientation}, l, {inertia}, dt);
+  body_l = l[0];
 }
 
 void drift(const Executor& exec, ClumpStore& clumps, double dt) {
@@ -44,15 +79,49 @@ void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore
 
 ListStaleness kick_drift_place(const Executor& exec, ClumpStore& clumps, ElementStore& elements, const Vec3& gravity,
                                double h, double dt, std::span<const Vec3> reference, std::span<const double> margin) {
+  const std::size_t n = clumps.size();
+  const auto staleness = [&](std::size_t c, double moved2) {
+    const double moved = std::sqrt(moved2);
+    return ListStaleness{moved - margin[c], -std::numeric_limits<double>::infinity(), moved - 2.0 * margin[c]};
+  };
+  // Terms are groups of kRotationLanes clumps: the free rotations of a group's
+  // bodies with unequal moments are solved side by side, with the arithmetic of
+  // kick_drift_place_clump for each.
   return exec.chunked_reduce(
-      clumps.size(), ListStaleness{},
-      [&](std::size_t c) {
-        const double moved = std::sqrt(kick_drift_place_clump(clumps, c, elements, gravity, h, dt, reference));
-        return ListStaleness{moved - margin[c], -std::numeric_limits<double>::infinity(), moved - 2.0 * margin[c]};
+      (n + kRotationLanes - 1) / kRotationLanes, ListStaleness{},
+      [&](std::size_t group) {
+        const std::size_t begin = group * kRotationLanes;
+        const std::size_t end = std::min(n, begin + kRotationLanes);
+        ListStaleness out{};
+        std::array<std::size_t, kRotationLanes> rotating{};
+        std::array<Quat*, kRotationLanes> orientation{};
+        std::array<Vec3, kRotationLanes> body_l, inertia;
+        std::size_t lanes = 0;
+        for (std::size_t c = begin; c < end; ++c) {
+          if (clumps.fixed[c] || isotropic(clumps.inertia[c])) {
+            out = ListStaleness::merge(
+                out, staleness(c, kick_drift_place_clump(clumps, c, elements, gravity, h, dt, reference)));
+            continue;
+          }
+          const Mat3 r0 = kick_and_move_clump(clumps, c, gravity, h, dt);
+          rotating[lanes] = c;
+          orientation[lanes] = &clumps.orientation[c];
+          inertia[lanes] = clumps.inertia[c];
+          body_l[lanes] = inertia[lanes].cwiseProduct(r0.transpose() * clumps.angular_velocity[c]);
+          ++lanes;
+        }
+        rotate_free_lanes(lanes, orientation, body_l, inertia, dt);
+        for (std::size_t k = 0; k < lanes; ++k) {
+          const std::size_t c = rotating[k];
+          const Mat3 r1 = clumps.orientation[c].toRotationMatrix();
+          clumps.angular_velocity[c] = r1 * body_l[k].cwiseQuotient(inertia[k]);
+          out = ListStaleness::merge(out, staleness(c, place_clump_elements(clumps, c, r1, elements, reference)));
+        }
+        return out;
       },
       // Exact in any association, so small chunks (work for both threads with
       // a few thousand clumps) give the same result as large ones.
-      ListStaleness::merge, 256);
+      ListStaleness::merge, 256 / kRotationLanes);
 }
 
 }  // namespace regolith

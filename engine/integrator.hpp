@@ -103,6 +103,17 @@ inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, Elem
   return place_clump_elements(clumps, c, clumps.orientation[c].toRotationMatrix(), elements, reference);
 }
 
+/// The half kick and the translation of a body with unequal moments that is not
+/// fixed, the start of kick_drift_place_clump; returns R(q).
+inline Mat3 kick_and_move_clump(ClumpStore& clumps, std::size_t c, const Vec3& gravity, double h, double dt) {
+  clumps.velocity[c] += (clumps.force[c] / clumps.mass[c] + gravity) * h;
+  const Mat3 r0 = clumps.orientation[c].toRotationMatrix();
+  clumps.angular_velocity[c] =
+      kicked_angular_velocity(r0, clumps.inertia[c], clumps.angular_velocity[c], clumps.torque[c], h);
+  clumps.position[c] += clumps.velocity[c] * dt;
+  return r0;
+}
+
 /// Half kick, drift and placement of one clump: the arithmetic of
 /// half_kick_clump, drift_clump and place_clump_elements in turn, with R(q)
 /// computed twice instead of four times for a body with unequal moments.
@@ -113,11 +124,7 @@ inline double kick_drift_place_clump(ClumpStore& clumps, std::size_t c, ElementS
     drift_clump(clumps, c, dt);
     return place_clump_elements(clumps, c, elements, reference);
   }
-  clumps.velocity[c] += (clumps.force[c] / clumps.mass[c] + gravity) * h;
-  const Mat3 r0 = clumps.orientation[c].toRotationMatrix();
-  clumps.angular_velocity[c] =
-      kicked_angular_velocity(r0, clumps.inertia[c], clumps.angular_velocity[c], clumps.torque[c], h);
-  clumps.position[c] += clumps.velocity[c] * dt;
+  const Mat3 r0 = kick_and_move_clump(clumps, c, gravity, h, dt);
   const Mat3 r1 = drift_rotation(clumps, c, r0, dt);
   return place_clump_elements(clumps, c, r1, elements, reference);
 }

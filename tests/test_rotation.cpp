@@ -3,14 +3,18 @@
 // the kinetic energy; spin about the axis of the largest or smallest principal
 // moment is stable, spin about the intermediate axis is not: a perturbation
 // grows as exp(lambda t), lambda = Omega sqrt((I2 - I1)(I3 - I2) / (I1 I3)).
+#include "engine/integrator.hpp"
 #include "support.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
+#include <vector>
 
 namespace regolith::test {
 namespace {
@@ -127,6 +131,72 @@ void expect_stable_spin(int axis) {
 
 TEST(Rotation, SpinAboutSmallestMomentAxisIsStable) { expect_stable_spin(0); }
 TEST(Rotation, SpinAboutLargestMomentAxisIsStable) { expect_stable_spin(2); }
+
+}  // namespace
+}  // namespace regolith::test
+
+namespace regolith::test {
+namespace {
+
+// kick_drift_place solves the free rotations of groups of clumps side by side;
+// each clump must still get exactly what kick_drift_place_clump gives it alone,
+// whatever its place in a group, and whatever mix of fixed clumps, spheres and
+// bodies at rest (zero angular momentum) shares its group.
+TEST(Rotation, ClumpsRotatedSideBySideMatchOneAtATimeBitwise) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const auto random_vector = [&] { return Vec3(u(rng), u(rng), u(rng)); };
+  ClumpStore clumps;
+  ElementStore elements;
+  for (std::size_t c = 0; c < 23; ++c) {
+    const bool sphere = c % 7 == 3;
+    clumps.position.push_back(random_vector() * 1e-3);
+    clumps.orientation.push_back(Quat(Eigen::AngleAxisd(3.0 * u(rng), random_vector().normalized())));
+    clumps.velocity.push_back(random_vector() * 0.1);
+    clumps.angular_velocity.push_back(c % 5 == 4 ? Vec3::Zero() : Vec3(random_vector() * 3000.0));
+    clumps.mass.push_back(1e-9 * (2.0 + u(rng)));
+    clumps.inertia.push_back(sphere ? Vec3::Constant(2e-18) : Vec3(1e-18, 2e-18 + 1e-19 * u(rng), 3e-18));
+    clumps.force.push_back(random_vector() * 1e-8);
+    clumps.torque.push_back(c % 5 == 4 ? Vec3::Zero() : Vec3(random_vector() * 1e-12));
+    clumps.fixed.push_back(c % 6 == 5 ? 1 : 0);
+    clumps.shape.push_back(0);
+    clumps.first_element.push_back(static_cast<ElementId>(elements.position.size()));
+    clumps.element_count.push_back(sphere ? 1 : 3);
+    clumps.image.push_back(Image::Zero());
+    for (std::uint32_t k = 0; k < clumps.element_count.back(); ++k) {
+      elements.position.push_back(Vec3::Zero());
+      elements.radius.push_back(1e-5);
+      elements.owner.push_back(static_cast<ClumpId>(c));
+      elements.body_offset.push_back(sphere ? Vec3(Vec3::Zero()) : Vec3(random_vector() * 2e-5));
+      elements.force.push_back(Vec3::Zero());
+      elements.torque.push_back(Vec3::Zero());
+    }
+  }
+  const std::vector<Vec3> reference(elements.position.size(), Vec3(1e-4, 0.0, 0.0));
+  const std::vector<double> margin(clumps.size(), 1e-6);
+  const Vec3 gravity(0.0, 0.0, -9.81);
+  ClumpStore one_clumps = clumps;
+  ElementStore one_elements = elements;
+  double moved2 = 0.0;
+  for (std::size_t c = 0; c < clumps.size(); ++c)
+    moved2 = std::max(moved2, kick_drift_place_clump(one_clumps, c, one_elements, gravity, 0.5 * kDt, kDt, reference));
+  for (int threads : {1, 2}) {
+    ClumpStore grouped_clumps = clumps;
+    ElementStore grouped_elements = elements;
+    const ListStaleness stale = kick_drift_place(Executor(threads), grouped_clumps, grouped_elements, gravity,
+                                                 0.5 * kDt, kDt, reference, margin);
+    EXPECT_EQ(stale.wall, std::sqrt(moved2) - 2e-6);
+    for (std::size_t c = 0; c < clumps.size(); ++c) {
+      EXPECT_EQ(grouped_clumps.orientation[c].coeffs(), one_clumps.orientation[c].coeffs()) << "clump " << c;
+      EXPECT_EQ(grouped_clumps.angular_velocity[c], one_clumps.angular_velocity[c]) << "clump " << c;
+      EXPECT_EQ(grouped_clumps.velocity[c], one_clumps.velocity[c]) << "clump " << c;
+      EXPECT_EQ(grouped_clumps.position[c], one_clumps.position[c]) << "clump " << c;
+    }
+    EXPECT_EQ(grouped_elements.position, one_elements.position);
+    // Not trivially equal: the clumps did rotate.
+    EXPECT_NE(grouped_clumps.orientation[0].coeffs(), clumps.orientation[0].coeffs());
+  }
+}
 
 }  // namespace
 }  // namespace regolith::test
