@@ -57,8 +57,9 @@ inline constexpr std::uint32_t kSumBlock = 16;
 /// sum_element_pairs for the `size` consecutive elements from `block`, into
 /// f[k] and t[k]. Their rows, and their columns, are contiguous: one loop over
 /// each instead of two per element, whose trip counts (0 to 3 pairs for most
-/// elements of a clump, 0 to 6 for spheres) the branch predictor cannot learn. Each element still
-/// gets its row pairs, then its column pairs, in list order: the same sums.
+/// elements of a clump, 0 to 6 for spheres) the branch predictor cannot learn.
+/// Each element still gets its row pairs, then its column pairs, in list order:
+/// the same sums.
 inline void sum_block_pairs(const ContactStore& contacts, ElementId block, std::uint32_t size,
                             std::array<Vec3, kSumBlock>& f, std::array<Vec3, kSumBlock>& t) {
   for (std::uint32_t k = 0; k < size; ++k) {
