@@ -107,14 +107,14 @@ ListStaleness kick_drift_place(const Executor& exec, ClumpStore& clumps, Element
           rotating[lanes] = c;
           orientation[lanes] = &clumps.orientation[c];
           inertia[lanes] = clumps.inertia[c];
-          body_l[lanes] = inertia[lanes].cwiseProduct(r0.transpose() * clumps.angular_velocity[c]);
+          body_l[lanes] = body_angular_momentum(r0, inertia[lanes], clumps.angular_velocity[c]);
           ++lanes;
         }
         rotate_free_lanes(lanes, orientation, body_l, inertia, dt);
         for (std::size_t k = 0; k < lanes; ++k) {
           const std::size_t c = rotating[k];
           const Mat3 r1 = clumps.orientation[c].toRotationMatrix();
-          clumps.angular_velocity[c] = r1 * body_l[k].cwiseQuotient(inertia[k]);
+          clumps.angular_velocity[c] = world_angular_velocity(r1, inertia[k], body_l[k]);
           out = ListStaleness::merge(out, staleness(c, place_clump_elements(clumps, c, r1, elements, reference)));
         }
         return out;

@@ -33,13 +33,22 @@ inline Quat cayley_step(const Quat& orientation, const Vec3& body_omega, double 
 /// Torque-free rotation over dt: updates q and the body-frame angular momentum.
 void rotate_free(Quat& orientation, Vec3& body_angular_momentum, const Vec3& inertia, double dt);
 
+/// A body's angular momentum in its principal frame, I R^T omega, given r = R(q).
+inline Vec3 body_angular_momentum(const Mat3& r, const Vec3& inertia, const Vec3& omega) {
+  return inertia.cwiseProduct(r.transpose() * omega);
+}
+
+/// The world-frame angular velocity R I^-1 L of a body-frame angular momentum.
+inline Vec3 world_angular_velocity(const Mat3& r, const Vec3& inertia, const Vec3& body_l) {
+  return r * body_l.cwiseQuotient(inertia);
+}
+
 /// The angular half kick of a body with unequal principal moments, given
 /// r = R(q): L += T h, returned as the new world-frame angular velocity.
 inline Vec3 kicked_angular_velocity(const Mat3& r, const Vec3& inertia, const Vec3& omega, const Vec3& torque,
                                     double h) {
-  const Vec3 body_l = inertia.cwiseProduct(r.transpose() * omega);
-  const Vec3 l = r * body_l + torque * h;
-  return r * (r.transpose() * l).cwiseQuotient(inertia);
+  const Vec3 l = r * body_angular_momentum(r, inertia, omega) + torque * h;
+  return world_angular_velocity(r, inertia, r.transpose() * l);
 }
 
 /// One clump's half kick: v += (F/m + g) h, L += T h (nothing for a fixed clump).
@@ -59,10 +68,10 @@ inline void half_kick_clump(ClumpStore& clumps, std::size_t c, const Vec3& gravi
 /// r0 = R(q); returns R of the new orientation.
 inline Mat3 drift_rotation(ClumpStore& clumps, std::size_t c, const Mat3& r0, double dt) {
   const Vec3& inertia = clumps.inertia[c];
-  Vec3 body_l = inertia.cwiseProduct(r0.transpose() * clumps.angular_velocity[c]);
+  Vec3 body_l = body_angular_momentum(r0, inertia, clumps.angular_velocity[c]);
   rotate_free(clumps.orientation[c], body_l, inertia, dt);
   const Mat3 r1 = clumps.orientation[c].toRotationMatrix();
-  clumps.angular_velocity[c] = r1 * body_l.cwiseQuotient(inertia);
+  clumps.angular_velocity[c] = world_angular_velocity(r1, inertia, body_l);
   return r1;
 }
 

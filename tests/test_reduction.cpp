@@ -81,7 +81,7 @@ Specimen make_specimen(const std::vector<std::uint32_t>& sizes, std::uint64_t se
 
 struct Sums {
   std::vector<Vec3> element_force, element_torque, clump_force, clump_torque;
-  std::vector<std::size_t> after_order;
+  std::vector<std::size_t> after_calls;
 };
 
 Sums separate_passes(const Specimen& s) {
@@ -109,7 +109,7 @@ Sums fused_pass(const Specimen& s, int threads) {
                          s.clump_position, ClumpRanges{s.first_element, s.element_count}, out.element_force,
                          out.element_torque, out.clump_force, out.clump_torque, [&](std::size_t c) {
                            // after(c) runs once, with the clump's sums already in place.
-                           ++out.after_order[c];
+                           ++out.after_calls[c];
                            seen_force[c] = out.clump_force[c];
                          });
   for (std::size_t c = 0; c < seen_force.size(); ++c) EXPECT_EQ(seen_force[c], out.clump_force[c]) << "clump " << c;
@@ -134,7 +134,7 @@ void expect_fused_matches_separate(const std::vector<std::uint32_t>& sizes) {
     expect_same_bits(fused.element_torque, reference.element_torque, "element torque");
     expect_same_bits(fused.clump_force, reference.clump_force, "clump force");
     expect_same_bits(fused.clump_torque, reference.clump_torque, "clump torque");
-    for (std::size_t c = 0; c < sizes.size(); ++c) EXPECT_EQ(fused.after_order[c], 1u) << "clump " << c;
+    for (std::size_t c = 0; c < sizes.size(); ++c) EXPECT_EQ(fused.after_calls[c], 1u) << "clump " << c;
   }
 }
 
