@@ -23,11 +23,12 @@ struct PeriodicBox {
       if (periodic[a]) w[a] = static_cast<std::int32_t>(std::floor((x[a] - lo[a]) / length(a)));
     return w;
   }
+  /// Built from three scalars, not written into a zeroed vector one component
+  /// at a time: GCC then spills those writes to the stack and reads them back
+  /// as one wide load, which stalls store forwarding in the contact search.
   Vec3 offset(const Image& shift) const {
-    Vec3 o = Vec3::Zero();
-    for (int a = 0; a < 3; ++a)
-      if (periodic[a]) o[a] = shift[a] * length(a);
-    return o;
+    const auto along = [&](int a) { return periodic[a] ? shift[a] * length(a) : 0.0; };
+    return Vec3(along(0), along(1), along(2));
   }
 };
 
