@@ -11,8 +11,10 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace regolith {
@@ -77,7 +79,13 @@ class Executor {
   template <class T, class Term, class Combine>
   T chunked_reduce(std::size_t n, T identity, Term&& term, Combine&& combine, std::size_t chunk = 4096) const {
     const std::size_t chunks = (n + chunk - 1) / chunk;
-    std::vector<T> partial(chunks, identity);
+    // The step calls this every time (the contact list's staleness) and must not
+    // allocate: the partial results of the usual few chunks live on the stack.
+    std::array<T, kStackChunks> few;
+    std::vector<T> many;
+    const std::span<T> partial =
+        chunks <= kStackChunks ? std::span<T>(few.data(), chunks) : (many.resize(chunks), std::span<T>(many));
+    std::fill(partial.begin(), partial.end(), identity);
     for_each(chunks, 1, [&](std::size_t c) {
       T acc = identity;
       const std::size_t end = std::min(n, (c + 1) * chunk);
@@ -88,6 +96,9 @@ class Executor {
     for (const T& p : partial) total = combine(total, p);
     return total;
   }
+
+  /// chunked_reduce keeps the partial results of up to this many chunks on the stack.
+  static constexpr std::size_t kStackChunks = 64;
 
   template <class T, class Term>
   T deterministic_sum(std::size_t n, T zero, Term&& term) const {

@@ -16,6 +16,12 @@ void require(bool ok, const std::string& what) {
   if (!ok) throw SetupError(what);
 }
 
+// For fixed messages: no std::string is built unless the check fails (step()
+// checks on every call, and a step must not allocate).
+void require(bool ok, const char* what) {
+  if (!ok) throw SetupError(what);
+}
+
 std::string num(double v) {
   std::ostringstream s;
   s << v;

@@ -22,7 +22,8 @@ set(REGOLITH_TEST_TOPICS
     test_contact_terms
     test_skin_invariance
     test_spatial_order
-    test_reduction)
+    test_reduction
+    test_step_allocation)
 
 foreach(topic IN LISTS REGOLITH_TEST_TOPICS)
   add_executable(${topic} ${topic}.cpp)
