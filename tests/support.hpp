@@ -6,6 +6,7 @@
 #include "engine/simulation.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -27,6 +28,15 @@ inline ContactParams table3_contact() {
   c.ct = 0.5e-5;
   c.friction = std::tan(27.0 * std::numbers::pi / 180.0);
   return c;
+}
+
+/// Four unequal spheres (radii r, 0.8 r, 0.7 r, 0.6 r) on three axes: a clump
+/// with unequal principal moments, for the tests' beds of many clumps.
+inline ClumpTemplate four_sphere_clump(double r) {
+  const std::array<Vec3, 4> c{Vec3(0.0, 0.0, 0.0), Vec3(1.6 * r, 0.0, 0.0), Vec3(0.0, 1.5 * r, 0.0),
+                              Vec3(0.0, 0.0, 1.4 * r)};
+  const std::array<double, 4> rad{r, 0.8 * r, 0.7 * r, 0.6 * r};
+  return ClumpTemplate::from_spheres(c, rad, kDensity);
 }
 
 /// Parameters with zero gravity, one thread and the given contact law.

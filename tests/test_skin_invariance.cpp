@@ -34,10 +34,7 @@ RunResult run_box(double skin) {
   QuietSimulation q(p);
   Simulation& sim = q.sim;
   const double r = 3.0e-5;
-  const std::array<Vec3, 4> c{Vec3(0.0, 0.0, 0.0), Vec3(1.6 * r, 0.0, 0.0), Vec3(0.0, 1.5 * r, 0.0),
-                              Vec3(0.0, 0.0, 1.4 * r)};
-  const std::array<double, 4> rad{r, 0.8 * r, 0.7 * r, 0.6 * r};
-  const TemplateId shape = sim.add_template(ClumpTemplate::from_spheres(c, rad, kDensity));
+  const TemplateId shape = sim.add_template(four_sphere_clump(r));
 
   const double side = 1.5e-3;
   auto wall = [&](const char* name, const Vec3& point, const Vec3& normal) {

@@ -52,10 +52,7 @@ void expect_steps_without_heap(int threads) {
   QuietSimulation q(p);
   Simulation& sim = q.sim;
   const double r = 3.0e-5;
-  const std::array<Vec3, 4> c{Vec3(0.0, 0.0, 0.0), Vec3(1.6 * r, 0.0, 0.0), Vec3(0.0, 1.5 * r, 0.0),
-                              Vec3(0.0, 0.0, 1.4 * r)};
-  const std::array<double, 4> rad{r, 0.8 * r, 0.7 * r, 0.6 * r};
-  const TemplateId shape = sim.add_template(ClumpTemplate::from_spheres(c, rad, kDensity));
+  const TemplateId shape = sim.add_template(four_sphere_clump(r));
   const std::array<Vec3, 1> centre{Vec3::Zero()};
   const std::array<double, 1> ball_radius{0.9 * r};
   const TemplateId ball = sim.add_template(ClumpTemplate::from_spheres(centre, ball_radius, kDensity));
