@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -28,6 +30,22 @@ inline ContactParams table3_contact() {
   c.ct = 0.5e-5;
   c.friction = std::tan(27.0 * std::numbers::pi / 180.0);
   return c;
+}
+
+/// A number uniform in [lo, hi) from one draw of gen.
+inline double uniform(std::mt19937& gen, double lo, double hi) {
+  return lo + (hi - lo) * (static_cast<double>(gen()) / 4294967296.0);
+}
+
+/// An unbounded wall through `point` facing `normal`, removed at `remove_at` s.
+inline Wall plane_wall(const char* name, const Vec3& point, const Vec3& normal,
+                       double remove_at = std::numeric_limits<double>::infinity()) {
+  Wall w;
+  w.name = name;
+  w.point = point;
+  w.normal = normal;
+  w.remove_at = remove_at;
+  return w;
 }
 
 /// Four unequal spheres (radii r, 0.8 r, 0.7 r, 0.6 r) on three axes: a clump

@@ -16,10 +16,6 @@
 namespace regolith::test {
 namespace {
 
-double uniform(std::mt19937& gen, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(gen()) / 4294967296.0);
-}
-
 struct Snapshot {
   std::vector<Vec3> position, velocity, angular_velocity;
   std::vector<Quat> orientation;

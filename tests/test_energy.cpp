@@ -16,22 +16,10 @@ namespace regolith::test {
 namespace {
 
 // Uniform in [lo, hi) from the raw 32-bit output: the same numbers on every standard library.
-double uniform(std::mt19937& gen, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(gen()) / 4294967296.0);
-}
-
 bool all_apart(const Simulation& sim) {
   for (const Vec3& f : sim.clumps().force)
     if (f.squaredNorm() > 0.0) return false;
   return true;
-}
-
-Wall plane(const char* name, const Vec3& point, const Vec3& normal) {
-  Wall w;
-  w.name = name;
-  w.point = point;
-  w.normal = normal;
-  return w;
 }
 
 TEST(Energy, UndampedFrictionlessCollisionsConserveKineticEnergy) {
@@ -50,8 +38,8 @@ TEST(Energy, UndampedFrictionlessCollisionsConserveKineticEnergy) {
   Simulation& sim = q.sim;
   sim.set_periodic(0, 0.0, box);
   sim.set_periodic(1, 0.0, box);
-  sim.add_wall(plane("floor", Vec3::Zero(), Vec3::UnitZ()));
-  sim.add_wall(plane("lid", Vec3(0.0, 0.0, box), -Vec3::UnitZ()));
+  sim.add_wall(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ()));
+  sim.add_wall(plane_wall("lid", Vec3(0.0, 0.0, box), -Vec3::UnitZ()));
   std::mt19937 gen(12345);
   for (int i = 0; i < 2; ++i)
     for (int j = 0; j < 2; ++j)
@@ -115,11 +103,11 @@ TEST(Energy, DampedHeapUnderGravityComesToRest) {
   const int side = 4;
   const int layers = 6;
   const double width = side * a;
-  sim.add_wall(plane("floor", Vec3::Zero(), Vec3::UnitZ()));
-  sim.add_wall(plane("x-", Vec3::Zero(), Vec3::UnitX()));
-  sim.add_wall(plane("x+", Vec3(width, 0.0, 0.0), -Vec3::UnitX()));
-  sim.add_wall(plane("y-", Vec3::Zero(), Vec3::UnitY()));
-  sim.add_wall(plane("y+", Vec3(0.0, width, 0.0), -Vec3::UnitY()));
+  sim.add_wall(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ()));
+  sim.add_wall(plane_wall("x-", Vec3::Zero(), Vec3::UnitX()));
+  sim.add_wall(plane_wall("x+", Vec3(width, 0.0, 0.0), -Vec3::UnitX()));
+  sim.add_wall(plane_wall("y-", Vec3::Zero(), Vec3::UnitY()));
+  sim.add_wall(plane_wall("y+", Vec3(0.0, width, 0.0), -Vec3::UnitY()));
   std::mt19937 gen(2024);
   double mass_sum = 0.0;
   double radius_sum = 0.0;

@@ -19,10 +19,6 @@
 namespace regolith::test {
 namespace {
 
-double uniform(std::mt19937& gen, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(gen()) / 4294967296.0);
-}
-
 using Key = std::tuple<ElementId, ElementId, int, int, int>;  // first, second, image key
 
 struct Cloud {

@@ -15,10 +15,6 @@
 namespace regolith::test {
 namespace {
 
-double uniform(std::mt19937& gen, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(gen()) / 4294967296.0);
-}
-
 ContactParams frictional_contact() {
   ContactParams c;
   c.kn = 10.0;

@@ -17,10 +17,6 @@
 namespace regolith::test {
 namespace {
 
-double uniform(std::mt19937& gen, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(gen()) / 4294967296.0);
-}
-
 struct RunResult {
   ClumpStore clumps;
   std::uint64_t rebuilds = 0;
@@ -37,20 +33,13 @@ RunResult run_box(double skin) {
   const TemplateId shape = sim.add_template(four_sphere_clump(r));
 
   const double side = 1.5e-3;
-  auto wall = [&](const char* name, const Vec3& point, const Vec3& normal) {
-    Wall w;
-    w.name = name;
-    w.point = point;
-    w.normal = normal;
-    return w;
-  };
-  sim.add_wall(wall("floor", Vec3::Zero(), Vec3::UnitZ()));
-  sim.add_wall(wall("x0", Vec3::Zero(), Vec3::UnitX()));
-  sim.add_wall(wall("x1", Vec3(side, 0.0, 0.0), -Vec3::UnitX()));
-  sim.add_wall(wall("y0", Vec3::Zero(), Vec3::UnitY()));
-  sim.add_wall(wall("y1", Vec3(0.0, side, 0.0), -Vec3::UnitY()));
+  sim.add_wall(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ()));
+  sim.add_wall(plane_wall("x0", Vec3::Zero(), Vec3::UnitX()));
+  sim.add_wall(plane_wall("x1", Vec3(side, 0.0, 0.0), -Vec3::UnitX()));
+  sim.add_wall(plane_wall("y0", Vec3::Zero(), Vec3::UnitY()));
+  sim.add_wall(plane_wall("y1", Vec3(0.0, side, 0.0), -Vec3::UnitY()));
   // A shelf: a plate across part of the box, hit from above and at its rim.
-  Wall shelf = wall("shelf", Vec3(0.0, 0.0, 0.35 * side), Vec3::UnitZ());
+  Wall shelf = plane_wall("shelf", Vec3(0.0, 0.0, 0.35 * side), Vec3::UnitZ());
   shelf.lo = Vec3(0.0, 0.0, 0.35 * side);
   shelf.hi = Vec3(0.45 * side, side, 0.35 * side);
   sim.add_wall(shelf);

@@ -32,19 +32,6 @@ void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 namespace regolith::test {
 namespace {
 
-double uniform(std::mt19937& gen, double lo, double hi) {
-  return lo + (hi - lo) * (static_cast<double>(gen()) / 4294967296.0);
-}
-
-Wall plane(const char* name, const Vec3& point, const Vec3& normal, double remove_at) {
-  Wall w;
-  w.name = name;
-  w.point = point;
-  w.normal = normal;
-  w.remove_at = remove_at;
-  return w;
-}
-
 void expect_steps_without_heap(int threads) {
   SimulationParams p = quiet_params(2.0e-7, table3_contact());
   p.gravity = Vec3(0.0, 0.0, -9.81);
@@ -61,9 +48,9 @@ void expect_steps_without_heap(int threads) {
   const int nx = 12, ny = 10, nz = 10;
   const double a = 4.0 * r;
   const double gate_opens = 300 * p.time_step;  // s, inside the measured steps
-  sim.add_wall(plane("floor", Vec3::Zero(), Vec3::UnitZ(), std::numeric_limits<double>::infinity()));
-  sim.add_wall(plane("back", Vec3::Zero(), Vec3::UnitX(), std::numeric_limits<double>::infinity()));
-  sim.add_wall(plane("gate", Vec3((nx + 0.5) * 1.2 * a, 0.0, 0.0), -Vec3::UnitX(), gate_opens));
+  sim.add_wall(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ()));
+  sim.add_wall(plane_wall("back", Vec3::Zero(), Vec3::UnitX()));
+  sim.add_wall(plane_wall("gate", Vec3((nx + 0.5) * 1.2 * a, 0.0, 0.0), -Vec3::UnitX(), gate_opens));
   sim.set_periodic(1, 0.0, ny * 1.2 * a);
 
   std::mt19937 gen(5);
