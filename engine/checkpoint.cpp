@@ -30,6 +30,13 @@ struct Writer {
     raw<std::uint64_t>(s.size());
     out.write(s.data(), static_cast<std::streamsize>(s.size()));
   }
+  /// History columns as whole ContactHistory records (see each_array).
+  void history(const std::vector<Vec3>& spring, const std::vector<Vec3>& rolling) {
+    std::vector<ContactHistory> whole(spring.size());
+    for (std::size_t k = 0; k < whole.size(); ++k)
+      whole[k] = {spring[k], k < rolling.size() ? rolling[k] : Vec3(Vec3::Zero())};
+    vec(whole);
+  }
 };
 
 struct Reader {
@@ -57,9 +64,21 @@ struct Reader {
     if (n && !in.read(s.data(), static_cast<std::streamsize>(n))) fail("truncated");
     return s;
   }
+  void history(std::vector<Vec3>& spring, std::vector<Vec3>& rolling) {
+    std::vector<ContactHistory> whole;
+    vec(whole);
+    spring.resize(whole.size());
+    rolling.resize(whole.size());
+    for (std::size_t k = 0; k < whole.size(); ++k) {
+      spring[k] = whole[k].tangential_spring;
+      rolling[k] = whole[k].rolling_torque;
+    }
+  }
 };
 
 // One list of every array of the state, so writing and reading cannot drift apart.
+// Histories are stored as whole ContactHistory records, with a zero rolling
+// torque where the model keeps none, so a file reads the same for any model.
 template <class Io, class State>
 void each_array(Io& io, State& s) {
   io.vec(s.clump_position);
@@ -79,7 +98,7 @@ void each_array(Io& io, State& s) {
   io.vec(s.contacts.second);
   io.vec(s.contacts.image_offset);
   io.vec(s.contacts.image_key);
-  io.vec(s.contacts.history);
+  io.history(s.contacts.tangential_spring, s.contacts.rolling_torque);
   io.vec(s.contacts.row_start);
   io.vec(s.contacts.column_start);
   io.vec(s.contacts.column_pairs);
@@ -88,7 +107,7 @@ void each_array(Io& io, State& s) {
   io.vec(s.contacts.torque_on_second);
   io.vec(s.wall_force);
   io.vec(s.wall_torque);
-  io.vec(s.wall_history);
+  io.history(s.wall_spring, s.wall_rolling);
   io.vec(s.wall_active);
   io.vec(s.wall_remove_at);
 }

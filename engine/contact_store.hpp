@@ -22,7 +22,13 @@ struct ContactStore {
   /// element ids: a pair touching directly and through an image at once holds
   /// two contacts with two histories.
   std::vector<Image> image_key;
-  std::vector<ContactHistory> history;
+  /// Contact history, one column per quantity: the tangential spring of every
+  /// pair, and the rolling torque only where the model keeps one
+  /// (`keeps_rolling_torque`; the column is empty otherwise, which saves
+  /// 24 bytes per pair in each of the two lists a rebuild holds).
+  std::vector<Vec3> tangential_spring;
+  std::vector<Vec3> rolling_torque;
+  bool keeps_rolling_torque = true;
 
   /// Pairs whose first element is e: [row_start[e], row_start[e+1]).
   std::vector<ContactId> row_start;

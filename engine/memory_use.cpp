@@ -8,8 +8,9 @@ namespace regolith {
 namespace {
 
 std::size_t contact_bytes(const ContactStore& c) {
-  return reserved_bytes(c.first, c.second, c.image_offset, c.image_key, c.history, c.row_start, c.column_start,
-                        c.column_pairs, c.force_on_first, c.torque_on_first, c.torque_on_second);
+  return reserved_bytes(c.first, c.second, c.image_offset, c.image_key, c.tangential_spring, c.rolling_torque,
+                        c.row_start, c.column_start, c.column_pairs, c.force_on_first, c.torque_on_first,
+                        c.torque_on_second);
 }
 
 }  // namespace
@@ -22,7 +23,8 @@ MemoryUse Simulation::memory_use() const {
   const ClumpStore& c = clumps_;
   m.clumps = reserved_bytes(c.position, c.orientation, c.velocity, c.angular_velocity, c.mass, c.inertia, c.force,
                             c.torque, c.fixed, c.shape, c.first_element, c.element_count, c.image, clump_margin_);
-  m.walls = reserved_bytes(wall_force_, wall_torque_, wall_history_, wall_slot_live_, near_walls_, wall_active_);
+  m.walls = reserved_bytes(wall_force_, wall_torque_, wall_spring_, wall_rolling_, wall_slot_live_, near_walls_,
+                           wall_active_);
   m.contacts = contact_bytes(contacts_);
   m.spare_contacts = contact_bytes(spare_contacts_);
   m.grid = grid_.reserved();

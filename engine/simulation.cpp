@@ -176,7 +176,10 @@ void Simulation::initialize() {
   const std::size_t n = elements_.size();
   wall_force_.assign(walls_.size() * n, Vec3::Zero());
   wall_torque_.assign(walls_.size() * n, Vec3::Zero());
-  wall_history_.assign(walls_.size() * n, ContactHistory{});
+  wall_spring_.assign(walls_.size() * n, Vec3::Zero());
+  wall_rolling_.assign(model_->keeps_rolling_torque ? walls_.size() * n : 0, Vec3::Zero());
+  contacts_.keeps_rolling_torque = model_->keeps_rolling_torque;
+  spare_contacts_.keeps_rolling_torque = model_->keeps_rolling_torque;
   wall_slot_live_.assign(walls_.size() * n, 0);
   wall_active_.assign(walls_.size(), 1);
   initialized_ = true;
@@ -188,6 +191,20 @@ void Simulation::initialize() {
 BodyView Simulation::body_view() const {
   return {elements_.position, elements_.radius, elements_.owner,
           clumps_.position,   clumps_.velocity, clumps_.angular_velocity};
+}
+
+WallSlots Simulation::all_wall_slots() { return {wall_force_, wall_torque_, wall_spring_, wall_rolling_}; }
+
+WallSlots Simulation::wall_slots(std::size_t w) {
+  const std::size_t n = elements_.size();
+  const auto part = [&](std::span<Vec3> all) { return all.empty() ? all : all.subspan(w * n, n); };
+  return {part(wall_force_), part(wall_torque_), part(wall_spring_), part(wall_rolling_)};
+}
+
+void Simulation::wall_passes(const BodyView& body, double dt) {
+  for (std::size_t w = 0; w < walls_.size(); ++w)
+    if (wall_active_[w]) model_->wall_pass(exec_, body, walls_[w], params_.contact, dt, wall_slots(w));
+  std::fill(wall_slot_live_.begin(), wall_slot_live_.end(), 1);
 }
 
 void Simulation::check_initial_overlaps() const {
@@ -294,7 +311,9 @@ void Simulation::update_wall_activity() {
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const bool active = walls_[w].active(time_);
     if (!active && wall_active_[w]) {
-      std::fill_n(wall_history_.begin() + static_cast<std::ptrdiff_t>(w * n), n, ContactHistory{});
+      const WallSlots slots = wall_slots(w);
+      std::fill(slots.tangential_spring.begin(), slots.tangential_spring.end(), Vec3::Zero());
+      std::fill(slots.rolling_torque.begin(), slots.rolling_torque.end(), Vec3::Zero());
       std::fill_n(wall_slot_live_.begin() + static_cast<std::ptrdiff_t>(w * n), n, 1);
     }
     wall_active_[w] = active ? 1 : 0;
@@ -306,15 +325,7 @@ void Simulation::compute_contact_forces(double elapsed) {
   const double dt = elapsed;
   model_->pair_pass(exec_, body, params_.contact, dt, contacts_);
   update_wall_activity();
-  const std::size_t n = elements_.size();
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    if (!wall_active_[w]) continue;
-    const std::size_t at = w * n;
-    model_->wall_pass(exec_, body, walls_[w], params_.contact, dt,
-                      WallSlots{std::span(wall_force_).subspan(at, n), std::span(wall_torque_).subspan(at, n),
-                                std::span(wall_history_).subspan(at, n)});
-  }
-  std::fill(wall_slot_live_.begin(), wall_slot_live_.end(), 1);
+  wall_passes(body, dt);
 }
 
 void Simulation::compute_forces(double elapsed) {
@@ -338,6 +349,7 @@ bool Simulation::finish_step(double dt) {
     }
   const BodyView body = body_view();
   const Model model{};
+  const WallSlots slots = all_wall_slots();
   const std::size_t n = elements_.size();
   const Vec3 gravity = params_.gravity;
   reduce_to_clumps_fused(
@@ -360,14 +372,14 @@ bool Simulation::finish_step(double dt) {
           ContactGeometry g;
           if (!wall_slot_live_[slot] && !walls_[on[k]].touch(body.element_position[e], body.element_radius[e], g))
             continue;
-          wall_slot_live_[slot] = wall_contact(model, body, walls_[on[k]], params_.contact, dt, e, wall_force_[slot],
-                                               wall_torque_[slot], wall_history_[slot]);
+          wall_slot_live_[slot] = wall_contact(model, body, walls_[on[k]], params_.contact, dt, e, slots, slot);
           f += wall_force_[slot];
           t += wall_torque_[slot];
         }
       });
   return true;
 }
+
 
 void Simulation::step(std::size_t count) {
   require(initialized_, "step: call initialize() first");
@@ -388,16 +400,7 @@ void Simulation::step(std::size_t count) {
     const bool fused = finish_step<LinearSpringDashpot>(dt) || finish_step<LinearWithTerms<true, false>>(dt) ||
                        finish_step<LinearWithTerms<false, true>>(dt) || finish_step<LinearWithTerms<true, true>>(dt);
     if (!fused) {
-      const BodyView body = body_view();
-      const std::size_t n = elements_.size();
-      for (std::size_t w = 0; w < walls_.size(); ++w) {
-        if (!wall_active_[w]) continue;
-        const std::size_t at = w * n;
-        model_->wall_pass(exec_, body, walls_[w], params_.contact, dt,
-                          WallSlots{std::span(wall_force_).subspan(at, n), std::span(wall_torque_).subspan(at, n),
-                                    std::span(wall_history_).subspan(at, n)});
-      }
-      std::fill(wall_slot_live_.begin(), wall_slot_live_.end(), 1);
+      wall_passes(body_view(), dt);
       reduce_to_clumps_fused(exec_, contacts_, WallForces{wall_force_, wall_torque_, wall_active_}, elements_.position,
                              clumps_.position, ClumpRanges{clumps_.first_element, clumps_.element_count},
                              elements_.force, elements_.torque, clumps_.force, clumps_.torque,
@@ -428,7 +431,8 @@ DynamicState Simulation::dynamic_state() const {
                    contacts_,
                    wall_force_,
                    wall_torque_,
-                   wall_history_,
+                   wall_spring_,
+                   wall_rolling_,
                    wall_active_,
                    {}};
   for (const Wall& w : walls_) out.wall_remove_at.push_back(w.remove_at);
@@ -446,7 +450,7 @@ void Simulation::restore_dynamic_state(DynamicState s) {
                     s.clump_image.size() == nc && s.element_position.size() == ne && s.element_force.size() == ne &&
                     s.element_torque.size() == ne && s.position_at_rebuild.size() == ne &&
                     s.clump_margin.size() == nc && s.wall_force.size() == nw && s.wall_torque.size() == nw &&
-                    s.wall_history.size() == nw && s.wall_active.size() == walls_.size() &&
+                    s.wall_spring.size() == nw && s.wall_active.size() == walls_.size() &&
                     s.wall_remove_at.size() == walls_.size() && s.contacts.row_start.size() == ne + 1;
   require(fits, "restore_dynamic_state: the state has " + std::to_string(s.clump_position.size()) + " clumps and " +
                     std::to_string(s.element_position.size()) + " elements; this system has " + std::to_string(nc) +
@@ -471,8 +475,21 @@ void Simulation::restore_dynamic_state(DynamicState s) {
   contacts_ = std::move(s.contacts);
   wall_force_ = std::move(s.wall_force);
   wall_torque_ = std::move(s.wall_torque);
-  wall_history_ = std::move(s.wall_history);
-  wall_slot_live_.assign(wall_history_.size(), 1);
+  wall_spring_ = std::move(s.wall_spring);
+  wall_rolling_ = std::move(s.wall_rolling);
+  // A state may carry a rolling-torque column its model does not keep (a
+  // checkpoint holds whole histories), or lack one it keeps (zero then).
+  const bool keeps = model_->keeps_rolling_torque;
+  const auto fit_rolling = [&](std::vector<Vec3>& rolling, std::size_t size) {
+    if (!keeps)
+      rolling.clear();
+    else if (rolling.size() != size)
+      rolling.assign(size, Vec3::Zero());
+  };
+  fit_rolling(wall_rolling_, nw);
+  fit_rolling(contacts_.rolling_torque, contacts_.size());
+  contacts_.keeps_rolling_torque = keeps;
+  wall_slot_live_.assign(wall_spring_.size(), 1);
   near_walls_.assign(elements_.size(), ~std::uint32_t{0});
   wall_active_ = std::move(s.wall_active);
   for (std::size_t w = 0; w < walls_.size(); ++w) walls_[w].remove_at = s.wall_remove_at[w];

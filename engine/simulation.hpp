@@ -62,7 +62,7 @@ struct DynamicState {
   std::vector<double> clump_margin;  // m, each clump's share of the cut-off at the last rebuild
   ContactStore contacts;
   std::vector<Vec3> wall_force, wall_torque;
-  std::vector<ContactHistory> wall_history;
+  std::vector<Vec3> wall_spring, wall_rolling;  // wall_rolling empty where the model keeps no rolling torque
   std::vector<std::uint8_t> wall_active;
   std::vector<double> wall_remove_at;
 };
@@ -135,6 +135,12 @@ class Simulation {
   bool finish_step(double dt);
   void check_initial_overlaps() const;
   BodyView body_view() const;
+  /// Every wall's slots, wall-major (slot w * elements + e).
+  WallSlots all_wall_slots();
+  /// The slots of wall w alone, indexed by element.
+  WallSlots wall_slots(std::size_t w);
+  /// Walls' force passes, one after another, for the active walls.
+  void wall_passes(const BodyView& body, double dt);
 
   SimulationParams params_;
   Executor exec_;
@@ -157,7 +163,9 @@ class Simulation {
   std::vector<double> reach_radius_;  // m, per element: radius + margin, the search's input
 
   std::vector<Vec3> wall_force_, wall_torque_;
-  std::vector<ContactHistory> wall_history_;
+  // Wall contact history by column, as in ContactStore: the rolling torque
+  // only where the model keeps one.
+  std::vector<Vec3> wall_spring_, wall_rolling_;
   // Per wall slot: 0 when the slot is known to be zero (the element was apart
   // from the wall at its last evaluation), so the fused pass neither rewrites
   // nor adds it. Conservatively 1 after any path that does not keep it.

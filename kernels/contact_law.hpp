@@ -115,6 +115,9 @@ inline Vec3 linear_spring_dashpot_force(const ContactGeometry& g, const PairKine
 struct LinearSpringDashpot {
   using Params = ContactParams;
   static constexpr const char* name = "linear";
+  /// Whether the model reads and writes ContactHistory::rolling_torque; every
+  /// model says so, and the contact lists keep that column only when it does.
+  static constexpr bool keeps_rolling_torque = false;
 
   ContactForce operator()(const ContactGeometry& g, const PairKinematics& k, const Params& p, double dt,
                           ContactHistory& h) const {

@@ -25,6 +25,7 @@ struct LinearWithTerms {
                                                             : "linear_cohesion";
   /// Pairs apart may still pull (the cohesive neck), up to apart_reach(); see apart().
   static constexpr bool acts_apart = kCohesion;
+  static constexpr bool keeps_rolling_torque = kRolling;
 
   ContactForce operator()(const ContactGeometry& g, const PairKinematics& k, const Params& p, double dt,
                           ContactHistory& h) const {
@@ -48,13 +49,15 @@ struct ContactModelEntry {
   std::string_view name;
   bool uses_rolling_friction;
   bool uses_cohesion;
+  bool keeps_rolling_torque;
   void (*pair_pass)(const Executor&, const BodyView&, const ContactParams&, double, ContactStore&);
   void (*wall_pass)(const Executor&, const BodyView&, const Wall&, const ContactParams&, double, WallSlots);
 };
 
 template <class Model>
 constexpr ContactModelEntry contact_model_entry(bool rolling, bool cohesion) {
-  return {Model::name, rolling, cohesion, &pair_force_pass<Model>, &wall_force_pass<Model>};
+  return {
+      Model::name, rolling, cohesion, Model::keeps_rolling_torque, &pair_force_pass<Model>, &wall_force_pass<Model>};
 }
 
 inline constexpr std::array contact_models{

@@ -142,7 +142,12 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
   size_for_overwrite(fresh.second, pairs);
   size_for_overwrite(fresh.image_offset, pairs);
   size_for_overwrite(fresh.image_key, pairs);
-  size_for_overwrite(fresh.history, pairs);
+  size_for_overwrite(fresh.tangential_spring, pairs);
+  if (fresh.keeps_rolling_torque)
+    size_for_overwrite(fresh.rolling_torque, pairs);
+  else
+    fresh.rolling_torque.clear();
+  const bool merge_rolling = fresh.keeps_rolling_torque && previous.keeps_rolling_torque;
   for (auto* out : {&fresh.force_on_first, &fresh.torque_on_first, &fresh.torque_on_second})
     size_for_overwrite(*out, pairs);
 
@@ -163,7 +168,9 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
         // Merge: both rows are sorted by (second, key).
         while (old < old_end && key_less(previous.second[old], previous.image_key[old], c.second, c.key)) ++old;
         const bool same = old < old_end && !key_less(c.second, c.key, previous.second[old], previous.image_key[old]);
-        fresh.history[p] = same ? previous.history[old] : ContactHistory{};
+        fresh.tangential_spring[p] = same ? previous.tangential_spring[old] : Vec3(Vec3::Zero());
+        if (fresh.keeps_rolling_torque)
+          fresh.rolling_torque[p] = same && merge_rolling ? previous.rolling_torque[old] : Vec3(Vec3::Zero());
         // Zero until the next pair pass writes them (in this parallel pass, not
         // a serial fill: a rebuild can come every few steps).
         fresh.force_on_first[p].setZero();

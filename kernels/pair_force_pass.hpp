@@ -7,6 +7,7 @@
 #include "kernels/body_view.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace regolith {
 
@@ -37,7 +38,8 @@ template <class Model>
       const double dist2 = d.squaredNorm();
       if (dist2 >= touch * touch) {
         // Apart: the contact is over and its tangential spring released.
-        contacts.history[p] = ContactHistory{};
+        contacts.tangential_spring[p].setZero();
+        if constexpr (Model::keeps_rolling_torque) contacts.rolling_torque[p].setZero();
         contacts.force_on_first[p].setZero();
         if constexpr (ActsApart<Model>) {
           // A pull along the line of centres has no moment about either centre.
@@ -63,7 +65,13 @@ template <class Model>
       const Vec3 vj = body.point_velocity(j, body.element_arm(j) - arm_j * g.normal);
       const Vec3 wi = body.clump_angular_velocity[body.element_owner[i]];
       const Vec3 wj = body.clump_angular_velocity[body.element_owner[j]];
-      const ContactForce f = model(g, PairKinematics{vj - vi, wj - wi}, params, dt, contacts.history[p]);
+      // A model that keeps no rolling torque gets a zero one, which the
+      // compiler drops with the model inlined.
+      ContactHistory h{contacts.tangential_spring[p], Vec3::Zero()};
+      if constexpr (Model::keeps_rolling_torque) h.rolling_torque = contacts.rolling_torque[p];
+      const ContactForce f = model(g, PairKinematics{vj - vi, wj - wi}, params, dt, h);
+      contacts.tangential_spring[p] = h.tangential_spring;
+      if constexpr (Model::keeps_rolling_torque) contacts.rolling_torque[p] = h.rolling_torque;
       const Vec3 n_cross_f = g.normal.cross(f.force_on_i);
       contacts.force_on_first[p] = f.force_on_i;
       contacts.torque_on_first[p] = arm_i * n_cross_f + f.couple_on_i;
@@ -76,6 +84,8 @@ template <class Model>
 template <class Model>
 void pair_force_pass(const Executor& exec, const BodyView& body, const typename Model::Params& params, double dt,
                      ContactStore& contacts) {
+  if (Model::keeps_rolling_torque && !contacts.keeps_rolling_torque)
+    throw std::logic_error("pair pass: the model keeps a rolling torque and the contact list has no column for it");
   exec.for_range(contacts.size(), 4096, [&](std::size_t begin, std::size_t end) {
     pair_force_range<Model>(begin, end, body, params, dt, contacts);
   });

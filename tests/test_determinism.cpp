@@ -166,10 +166,15 @@ TEST(Memory, PreviousListHoldsOnlyTheMergeKeys) {
   ASSERT_GT(s.rebuilds, 1u);
   const double pairs = static_cast<double>(s.candidate_pairs);
   const double rows = 4.0 * static_cast<double>(s.elements + 1);
-  const double merge_bytes = sizeof(ElementId) + sizeof(Image) + sizeof(ContactHistory);
+  // The linear law keeps no rolling torque: the history is the tangential
+  // spring alone, in both lists.
+  const double merge_bytes = sizeof(ElementId) + sizeof(Image) + sizeof(Vec3);
   EXPECT_LE(static_cast<double>(s.memory.spare_contacts), 1.25 * merge_bytes * pairs + rows);
-  EXPECT_GE(static_cast<double>(s.memory.contacts), 160.0 * pairs);
-  EXPECT_LE(static_cast<double>(s.memory.contacts), 1.25 * 170.0 * pairs + 3.0 * rows);
+  // ids 8, image offset 24 and key 12, spring 24, outputs 72, transposed index 4.
+  const double list_bytes =
+      2 * sizeof(ElementId) + sizeof(Vec3) + sizeof(Image) + sizeof(Vec3) + 3 * sizeof(Vec3) + sizeof(ContactId);
+  EXPECT_GE(static_cast<double>(s.memory.contacts), list_bytes * pairs);
+  EXPECT_LE(static_cast<double>(s.memory.contacts), 1.25 * list_bytes * pairs + 3.0 * rows);
   EXPECT_EQ(s.memory.total(), s.memory.elements + s.memory.clumps + s.memory.walls + s.memory.contacts +
                                   s.memory.spare_contacts + s.memory.grid);
   std::printf("per pair: %.0f bytes in the list, %.0f in the previous one; %.0f bytes per element in all\n",

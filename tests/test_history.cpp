@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <numbers>
@@ -39,7 +40,7 @@ TEST(History, SpringStartsUnstretchedAndIntegratesTheSliding) {
   const std::vector<std::size_t> pair = contacts_between(sim, 0, 1);
   ASSERT_EQ(pair.size(), 1u);
   // t = 0: no sliding has happened yet, only the dashpot acts.
-  EXPECT_EQ(sim.contacts().history[pair[0]].tangential_spring, Vec3::Zero());
+  EXPECT_EQ(sim.contacts().tangential_spring[pair[0]], Vec3::Zero());
   EXPECT_NEAR(sim.contacts().force_on_first[pair[0]].x(), c.ct * vt, 1e-12 * c.ct * vt);
 
   auto sliding = [&] {
@@ -61,7 +62,7 @@ TEST(History, SpringStartsUnstretchedAndIntegratesTheSliding) {
     const Vec3 now = sliding();
     expected += 0.5 * dt * (before + now);  // trapezoid over the step
     before = now;
-    const Vec3& s = sim.contacts().history[contacts_between(sim, 0, 1).at(0)].tangential_spring;
+    const Vec3& s = sim.contacts().tangential_spring[contacts_between(sim, 0, 1).at(0)];
     EXPECT_LT((s - expected).norm(), 2e-3 * expected.norm()) << "step " << k;
     spin = std::max(spin, sim.clumps().angular_velocity[1].norm() * r / vt);
   }
@@ -72,6 +73,7 @@ struct RollerRun {
   std::vector<double> tangential;  // |tangential force| on the roller, every step
   std::vector<bool> rebuilt;       // a rebuild happened during that step
   std::vector<std::size_t> index;  // the pair's index in the contact list
+  std::vector<double> rolling;     // |rolling torque| the pair keeps (with rolling resistance on)
   std::uint64_t rebuilds = 0;
   double speed = 0.0;  // final roller speed
   double time = 0.0;
@@ -85,11 +87,12 @@ constexpr double kG = 9.81;
 // below mu m g cos(tilt), carried by the tangential spring. The roller's own
 // motion triggers the rebuilds. Two fixed spheres elsewhere are a candidate
 // pair for the large skin only, so the roller's pair sits at another index.
-RollerRun roll(double skin, int steps) {
+RollerRun roll(double skin, int steps, double rolling_friction = 0.0) {
   const double r = 1.0e-4;
   const double big = 0.1;
   const double m = sphere_mass(r);
-  const ContactParams c = table3_contact();
+  ContactParams c = table3_contact();
+  c.rolling_friction = rolling_friction;
   SimulationParams p = quiet_params(1.0e-6, c);
   p.gravity = kG * Vec3(std::sin(kTilt), 0.0, -std::cos(kTilt));
   p.skin = skin;
@@ -120,6 +123,7 @@ RollerRun roll(double skin, int steps) {
     run.tangential.push_back((f - f.dot(n) * n).norm());
     run.rebuilt.push_back(sim.rebuilds() != before);
     run.index.push_back(pair[0]);
+    if (sim.contacts().keeps_rolling_torque) run.rolling.push_back(sim.contacts().rolling_torque.at(pair[0]).norm());
   }
   run.rebuilds = sim.rebuilds();
   run.speed = sim.clumps().velocity[3].norm();
@@ -167,6 +171,26 @@ TEST(History, TangentialForceIsContinuousAcrossContactListRebuilds) {
               static_friction, often.speed, 5.0 / 7.0 * kG * std::sin(kTilt) * often.time);
   EXPECT_LT(relative_error(late, static_friction), 0.05);
   EXPECT_LT(relative_error(often.speed, 5.0 / 7.0 * kG * std::sin(kTilt) * often.time), 0.02);
+}
+
+// The rolling torque is history too: with rolling resistance it must survive
+// rebuilds as the tangential spring does, and the plain law keeps no column for it.
+TEST(History, RollingTorqueIsCarriedAcrossContactListRebuilds) {
+  const int steps = 3000;
+  const RollerRun often = roll(1.0e-8, steps, 0.05);
+  const RollerRun never = roll(1.0e-4, steps, 0.05);
+  ASSERT_EQ(never.rebuilds, 1u);
+  ASSERT_GT(often.rebuilds, 50u);  // rolling resistance slows the roller: fewer than the plain law's
+  ASSERT_EQ(often.rolling.size(), static_cast<std::size_t>(steps));
+  ASSERT_EQ(never.rolling.size(), static_cast<std::size_t>(steps));
+  const double largest = *std::max_element(never.rolling.begin(), never.rolling.end());
+  EXPECT_GT(largest, 0.0) << "the rolling spring should be loaded";
+  double worst = 0.0;
+  for (int k = 0; k < steps; ++k) worst = std::max(worst, std::abs(often.rolling[k] - never.rolling[k]));
+  std::printf("largest rolling torque %.3e N m; largest difference between the runs %.2e of it\n", largest,
+              worst / largest);
+  EXPECT_LT(worst, 1e-9 * largest);
+  EXPECT_TRUE(roll(1.0e-8, 10).rolling.empty()) << "the plain law should keep no rolling-torque column";
 }
 
 }  // namespace

@@ -192,8 +192,8 @@ TEST(NeighborList, HistoryFollowsKeysAcrossRebuildAndWrap) {
   build_contact_list(exec, c.input(), c.box, c.skin, grid, empty, first);
   std::map<Key, Vec3> tagged;
   for (std::size_t p = 0; p < first.size(); ++p) {
-    first.history[p].tangential_spring = Vec3(static_cast<double>(p) + 1.0, first.first[p], first.second[p]);
-    tagged[key_of(first, p)] = first.history[p].tangential_spring;
+    first.tangential_spring[p] = Vec3(static_cast<double>(p) + 1.0, first.first[p], first.second[p]);
+    tagged[key_of(first, p)] = first.tangential_spring[p];
   }
   // Small motion, then wrap some clumps by one period along x and z (positions
   // and image counts change together, the unwrapped geometry does not).
@@ -211,10 +211,10 @@ TEST(NeighborList, HistoryFollowsKeysAcrossRebuildAndWrap) {
   for (std::size_t p = 0; p < second.size(); ++p) {
     const auto it = tagged.find(key_of(second, p));
     if (it != tagged.end()) {
-      EXPECT_EQ(second.history[p].tangential_spring, it->second);
+      EXPECT_EQ(second.tangential_spring[p], it->second);
       ++carried;
     } else {
-      EXPECT_EQ(second.history[p].tangential_spring, Vec3::Zero());
+      EXPECT_EQ(second.tangential_spring[p], Vec3::Zero());
       ++fresh_pairs;
     }
   }

@@ -182,8 +182,8 @@ TEST(Periodic, DoubleImageContactsKeepSeparateMirrorConsistentSpringsAndStayBoun
     const std::vector<std::size_t> pair = contacts_between(sim, 0, 1);
     ASSERT_EQ(pair.size(), 2u) << "step " << k;
     const ContactStore& cs = sim.contacts();
-    const Vec3& s0 = cs.history[pair[0]].tangential_spring;
-    const Vec3& s1 = cs.history[pair[1]].tangential_spring;
+    const Vec3& s0 = cs.tangential_spring[pair[0]];
+    const Vec3& s1 = cs.tangential_spring[pair[1]];
     const Vec3& f0 = cs.force_on_first[pair[0]];
     const Vec3& f1 = cs.force_on_first[pair[1]];
     max_sliding = std::max(max_sliding, std::abs(sim.clumps().position[1].x() - sim.clumps().position[0].x()));
@@ -234,8 +234,8 @@ TEST(Periodic, DoubleImageContactsWithOppositeSlidingKeepTheirOwnHistories) {
     const std::vector<std::size_t> pair = contacts_between(sim, 0, 1);
     ASSERT_EQ(pair.size(), 2u);
     const ContactStore& cs = sim.contacts();
-    const Vec3& s0 = cs.history[pair[0]].tangential_spring;
-    const Vec3& s1 = cs.history[pair[1]].tangential_spring;
+    const Vec3& s0 = cs.tangential_spring[pair[0]];
+    const Vec3& s1 = cs.tangential_spring[pair[1]];
     if (k % 100 != 99) continue;
     SCOPED_TRACE("step " + std::to_string(k));
     EXPECT_GT(s0.norm(), 1e-10);
