@@ -107,14 +107,12 @@ void BM_Reduction(benchmark::State& state) {
   Simulation& sim = column(kind_arg(state.range(0)), static_cast<std::size_t>(state.range(1)),
                            phase_arg(state.range(2)), static_cast<int>(state.range(3)));
   const Executor exec(static_cast<int>(state.range(3)));
-  const auto state_now = sim.dynamic_state();
   std::vector<Vec3> ef(sim.elements().size()), et(sim.elements().size()), cf(sim.clumps().size()),
       ct(sim.clumps().size());
   for (auto _ : state) {
-    reduce_to_clumps_fused(
-        exec, sim.contacts(), WallForces{state_now.wall_force, state_now.wall_torque, state_now.wall_active},
-        sim.elements().position, sim.clumps().position,
-        ClumpRanges{sim.clumps().first_element, sim.clumps().element_count}, ef, et, cf, ct, [](std::size_t) {});
+    reduce_to_clumps_fused(exec, sim.contacts(), sim.wall_forces(), sim.elements().position, sim.clumps().position,
+                           ClumpRanges{sim.clumps().first_element, sim.clumps().element_count}, ef, et, cf, ct,
+                           [](std::size_t) {});
     benchmark::DoNotOptimize(cf.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * sim.elements().size()));

@@ -13,6 +13,10 @@ std::size_t contact_bytes(const ContactStore& c) {
                         c.torque_on_second);
 }
 
+std::size_t wall_slot_bytes(const WallSlotList& w) {
+  return reserved_bytes(w.start, w.wall, w.force, w.torque, w.tangential_spring, w.rolling_torque, w.live);
+}
+
 }  // namespace
 
 MemoryUse Simulation::memory_use() const {
@@ -23,8 +27,7 @@ MemoryUse Simulation::memory_use() const {
   const ClumpStore& c = clumps_;
   m.clumps = reserved_bytes(c.position, c.orientation, c.velocity, c.angular_velocity, c.mass, c.inertia, c.force,
                             c.torque, c.fixed, c.shape, c.first_element, c.element_count, c.image, clump_margin_);
-  m.walls = reserved_bytes(wall_force_, wall_torque_, wall_spring_, wall_rolling_, wall_slot_live_, near_walls_,
-                           wall_active_);
+  m.walls = wall_slot_bytes(wall_slots_) + wall_slot_bytes(spare_wall_slots_) + reserved_bytes(wall_active_);
   m.contacts = contact_bytes(contacts_);
   m.spare_contacts = contact_bytes(spare_contacts_);
   m.grid = grid_.reserved();

@@ -173,14 +173,10 @@ void Simulation::initialize() {
 
   elements_.shrink_to_fit();
   clumps_.shrink_to_fit();
-  const std::size_t n = elements_.size();
-  wall_force_.assign(walls_.size() * n, Vec3::Zero());
-  wall_torque_.assign(walls_.size() * n, Vec3::Zero());
-  wall_spring_.assign(walls_.size() * n, Vec3::Zero());
-  wall_rolling_.assign(model_->keeps_rolling_torque ? walls_.size() * n : 0, Vec3::Zero());
-  contacts_.keeps_rolling_torque = model_->keeps_rolling_torque;
-  spare_contacts_.keeps_rolling_torque = model_->keeps_rolling_torque;
-  wall_slot_live_.assign(walls_.size() * n, 0);
+  wall_slots_ = spare_wall_slots_ = WallSlotList{};
+  for (bool* keeps : {&contacts_.keeps_rolling_torque, &spare_contacts_.keeps_rolling_torque,
+                      &wall_slots_.keeps_rolling_torque, &spare_wall_slots_.keeps_rolling_torque})
+    *keeps = model_->keeps_rolling_torque;
   wall_active_.assign(walls_.size(), 1);
   initialized_ = true;
   rebuild_contacts();
@@ -193,18 +189,8 @@ BodyView Simulation::body_view() const {
           clumps_.position,   clumps_.velocity, clumps_.angular_velocity};
 }
 
-WallSlots Simulation::all_wall_slots() { return {wall_force_, wall_torque_, wall_spring_, wall_rolling_}; }
-
-WallSlots Simulation::wall_slots(std::size_t w) {
-  const std::size_t n = elements_.size();
-  const auto part = [&](std::span<Vec3> all) { return all.empty() ? all : all.subspan(w * n, n); };
-  return {part(wall_force_), part(wall_torque_), part(wall_spring_), part(wall_rolling_)};
-}
-
 void Simulation::wall_passes(const BodyView& body, double dt) {
-  for (std::size_t w = 0; w < walls_.size(); ++w)
-    if (wall_active_[w]) model_->wall_pass(exec_, body, walls_[w], params_.contact, dt, wall_slots(w));
-  std::fill(wall_slot_live_.begin(), wall_slot_live_.end(), 1);
+  model_->wall_pass(exec_, body, walls_, wall_active_, params_.contact, dt, wall_slots_.view());
 }
 
 void Simulation::check_initial_overlaps() const {
@@ -281,7 +267,7 @@ void Simulation::rebuild_contacts() {
   build_contact_list(exec_, in, box_, 0.0, grid_, contacts_, spare_contacts_);
   std::swap(contacts_, spare_contacts_);
   position_at_rebuild_ = elements_.position;
-  find_near_walls();
+  build_wall_slots();
   ++rebuilds_;
 }
 
@@ -291,31 +277,26 @@ bool Simulation::list_may_be_stale(const ListStaleness& moved) const {
   return moved.pair_first + moved.pair_second >= -hair || moved.wall >= -hair;
 }
 
-void Simulation::find_near_walls() {
+void Simulation::build_wall_slots() {
   // Until the next rebuild every element stays within twice its clump's margin
   // of where it is now.
-  const std::size_t n = elements_.size();
-  near_walls_.resize(n);
-  exec_.for_each(n, 4096, [&](std::size_t e) {
-    const double margin = 2.0 * clump_margin_[elements_.owner[e]];
-    std::uint32_t near = 0;
-    for (std::size_t w = 0; w < walls_.size() && w < 32; ++w)
-      if (wall_slot_live_[w * n + e] || walls_[w].may_touch(elements_.position[e], elements_.radius[e], margin))
-        near |= std::uint32_t{1} << w;
-    near_walls_[e] = near;
-  });
+  build_wall_slot_list(exec_, walls_,
+                       WallSlotInput{position_at_rebuild_, elements_.radius, elements_.owner, clump_margin_},
+                       wall_slots_, spare_wall_slots_);
+  std::swap(wall_slots_, spare_wall_slots_);
 }
 
 void Simulation::update_wall_activity() {
-  const std::size_t n = elements_.size();
+  WallSlotList& slots = wall_slots_;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const bool active = walls_[w].active(time_);
-    if (!active && wall_active_[w]) {
-      const WallSlots slots = wall_slots(w);
-      std::fill(slots.tangential_spring.begin(), slots.tangential_spring.end(), Vec3::Zero());
-      std::fill(slots.rolling_torque.begin(), slots.rolling_torque.end(), Vec3::Zero());
-      std::fill_n(wall_slot_live_.begin() + static_cast<std::ptrdiff_t>(w * n), n, 1);
-    }
+    if (!active && wall_active_[w])
+      for (std::size_t k = 0; k < slots.size(); ++k) {
+        if (slots.wall[k] != w) continue;
+        slots.tangential_spring[k].setZero();
+        if (slots.keeps_rolling_torque) slots.rolling_torque[k].setZero();
+        slots.live[k] = 1;
+      }
     wall_active_[w] = active ? 1 : 0;
   }
 }
@@ -330,56 +311,42 @@ void Simulation::compute_contact_forces(double elapsed) {
 
 void Simulation::compute_forces(double elapsed) {
   compute_contact_forces(elapsed);
-  reduce_to_elements(exec_, contacts_, WallForces{wall_force_, wall_torque_, wall_active_}, elements_.force,
-                     elements_.torque);
+  reduce_to_elements(exec_, contacts_, wall_forces(), elements_.force, elements_.torque);
   reduce_to_clumps(exec_, elements_.position, elements_.force, elements_.torque, clumps_.position,
                    ClumpRanges{clumps_.first_element, clumps_.element_count}, clumps_.force, clumps_.torque);
 }
 
 template <class Model>
 bool Simulation::finish_step(double dt) {
-  // Only for the model this simulation runs, and for up to 16 active walls.
+  // Only for the model this simulation runs.
   if (model_->wall_pass != &wall_force_pass<Model>) return false;
-  std::array<std::size_t, 16> on{};
-  std::size_t count = 0;
-  for (std::size_t w = 0; w < walls_.size(); ++w)
-    if (wall_active_[w]) {
-      if (count == on.size()) return false;
-      on[count++] = w;
-    }
   const BodyView body = body_view();
   const Model model{};
-  const WallSlots slots = all_wall_slots();
-  const std::size_t n = elements_.size();
+  const WallSlots slots = wall_slots_.view();
   const Vec3 gravity = params_.gravity;
   reduce_to_clumps_fused(
-      exec_, contacts_, WallForces{wall_force_, wall_torque_, wall_active_}, elements_.position, clumps_.position,
+      exec_, contacts_, wall_forces(), elements_.position, clumps_.position,
       ClumpRanges{clumps_.first_element, clumps_.element_count}, elements_.force, elements_.torque, clumps_.force,
       clumps_.torque, [&](std::size_t c) { half_kick_clump(clumps_, c, gravity, 0.5 * dt); },
       [&](std::size_t e, Vec3& f, Vec3& t) {
-        // The wall pass in place: element e against each active wall, its slots
-        // written as wall_force_pass would, and added in wall order as
-        // reduce_to_elements would.
-        // A slot known to be zero, of an element still apart from its wall, is
-        // left alone: adding its zeros would not change f or t (they start at
-        // +0 and so never hold -0), and rewriting them costs memory traffic.
-        // Walls out of the element's reach until the next rebuild are skipped
-        // too: their slots are known to be zero.
-        const std::uint32_t near = near_walls_[e];
-        for (std::size_t k = 0; k < count; ++k) {
-          if (on[k] < 32 && !((near >> on[k]) & 1)) continue;
-          const std::size_t slot = on[k] * n + e;
+        // The wall pass in place: element e against each active wall it has a
+        // slot for, the slot written as wall_force_pass would, and added in
+        // wall order as reduce_to_elements would. A slot known to be zero, of
+        // an element still apart from its wall, is left alone: adding its zeros
+        // would not change f or t (they start at +0 and so never hold -0), and
+        // rewriting them costs memory traffic.
+        for (std::uint32_t k = slots.start[e]; k < slots.start[e + 1]; ++k) {
+          const Wall& wall = walls_[slots.wall[k]];
+          if (!wall_active_[slots.wall[k]]) continue;
           ContactGeometry g;
-          if (!wall_slot_live_[slot] && !walls_[on[k]].touch(body.element_position[e], body.element_radius[e], g))
-            continue;
-          wall_slot_live_[slot] = wall_contact(model, body, walls_[on[k]], params_.contact, dt, e, slots, slot);
-          f += wall_force_[slot];
-          t += wall_torque_[slot];
+          if (!slots.live[k] && !wall.touch(body.element_position[e], body.element_radius[e], g)) continue;
+          slots.live[k] = wall_contact(model, body, wall, params_.contact, dt, e, slots, k) ? 1 : 0;
+          f += slots.force[k];
+          t += slots.torque[k];
         }
       });
   return true;
 }
-
 
 void Simulation::step(std::size_t count) {
   require(initialized_, "step: call initialize() first");
@@ -401,9 +368,9 @@ void Simulation::step(std::size_t count) {
                        finish_step<LinearWithTerms<false, true>>(dt) || finish_step<LinearWithTerms<true, true>>(dt);
     if (!fused) {
       wall_passes(body_view(), dt);
-      reduce_to_clumps_fused(exec_, contacts_, WallForces{wall_force_, wall_torque_, wall_active_}, elements_.position,
-                             clumps_.position, ClumpRanges{clumps_.first_element, clumps_.element_count},
-                             elements_.force, elements_.torque, clumps_.force, clumps_.torque,
+      reduce_to_clumps_fused(exec_, contacts_, wall_forces(), elements_.position, clumps_.position,
+                             ClumpRanges{clumps_.first_element, clumps_.element_count}, elements_.force,
+                             elements_.torque, clumps_.force, clumps_.torque,
                              [&](std::size_t c) { half_kick_clump(clumps_, c, gravity, 0.5 * dt); });
     }
     ++steps_;
@@ -429,12 +396,29 @@ DynamicState Simulation::dynamic_state() const {
                    position_at_rebuild_,
                    clump_margin_,
                    contacts_,
-                   wall_force_,
-                   wall_torque_,
-                   wall_spring_,
-                   wall_rolling_,
+                   {},
+                   {},
+                   {},
+                   {},
                    wall_active_,
                    {}};
+  // The state holds every (wall, element) slot, wall-major, as checkpoints do;
+  // elements without a slot are zero there.
+  const std::size_t n = elements_.size();
+  const std::size_t dense = walls_.size() * n;
+  const WallSlotList& slots = wall_slots_;
+  out.wall_force.assign(dense, Vec3::Zero());
+  out.wall_torque.assign(dense, Vec3::Zero());
+  out.wall_spring.assign(dense, Vec3::Zero());
+  out.wall_rolling.assign(slots.keeps_rolling_torque ? dense : 0, Vec3::Zero());
+  for (std::size_t e = 0; e < n; ++e)
+    for (std::uint32_t k = slots.start[e]; k < slots.start[e + 1]; ++k) {
+      const std::size_t at = slots.wall[k] * n + e;
+      out.wall_force[at] = slots.force[k];
+      out.wall_torque[at] = slots.torque[k];
+      out.wall_spring[at] = slots.tangential_spring[k];
+      if (slots.keeps_rolling_torque) out.wall_rolling[at] = slots.rolling_torque[k];
+    }
   for (const Wall& w : walls_) out.wall_remove_at.push_back(w.remove_at);
   return out;
 }
@@ -473,24 +457,39 @@ void Simulation::restore_dynamic_state(DynamicState s) {
   clump_margin_ = std::move(s.clump_margin);
   reach_radius_.clear();  // only the rebuild reads it
   contacts_ = std::move(s.contacts);
-  wall_force_ = std::move(s.wall_force);
-  wall_torque_ = std::move(s.wall_torque);
-  wall_spring_ = std::move(s.wall_spring);
-  wall_rolling_ = std::move(s.wall_rolling);
   // A state may carry a rolling-torque column its model does not keep (a
   // checkpoint holds whole histories), or lack one it keeps (zero then).
   const bool keeps = model_->keeps_rolling_torque;
-  const auto fit_rolling = [&](std::vector<Vec3>& rolling, std::size_t size) {
-    if (!keeps)
-      rolling.clear();
-    else if (rolling.size() != size)
-      rolling.assign(size, Vec3::Zero());
-  };
-  fit_rolling(wall_rolling_, nw);
-  fit_rolling(contacts_.rolling_torque, contacts_.size());
+  if (!keeps)
+    contacts_.rolling_torque.clear();
+  else if (contacts_.rolling_torque.size() != contacts_.size())
+    contacts_.rolling_torque.assign(contacts_.size(), Vec3::Zero());
   contacts_.keeps_rolling_torque = keeps;
-  wall_slot_live_.assign(wall_spring_.size(), 1);
-  near_walls_.assign(elements_.size(), ~std::uint32_t{0});
+  // The dense wall slots as a full list, each slot live unless all zero; the
+  // build then keeps those and the ones near their walls, as a rebuild would.
+  const bool rolling_given = s.wall_rolling.size() == nw;
+  WallSlotList all;
+  all.keeps_rolling_torque = keeps;
+  all.start.resize(ne + 1);
+  for (std::size_t e = 0; e <= ne; ++e) all.start[e] = static_cast<std::uint32_t>(e * walls_.size());
+  for (std::size_t e = 0; e < ne; ++e)
+    for (std::uint32_t w = 0; w < walls_.size(); ++w) {
+      const std::size_t at = w * ne + e;
+      const Vec3 rolling = keeps && rolling_given ? s.wall_rolling[at] : Vec3(Vec3::Zero());
+      all.wall.push_back(w);
+      all.force.push_back(s.wall_force[at]);
+      all.torque.push_back(s.wall_torque[at]);
+      all.tangential_spring.push_back(s.wall_spring[at]);
+      if (keeps) all.rolling_torque.push_back(rolling);
+      const bool zero = s.wall_force[at].isZero(0.0) && s.wall_torque[at].isZero(0.0) &&
+                        s.wall_spring[at].isZero(0.0) && rolling.isZero(0.0);
+      all.live.push_back(zero ? 0 : 1);
+    }
+  build_wall_slot_list(exec_, walls_,
+                       WallSlotInput{position_at_rebuild_, elements_.radius, elements_.owner, clump_margin_}, all,
+                       wall_slots_);
+  spare_wall_slots_ = WallSlotList{};
+  spare_wall_slots_.keeps_rolling_torque = keeps;
   wall_active_ = std::move(s.wall_active);
   for (std::size_t w = 0; w < walls_.size(); ++w) walls_[w].remove_at = s.wall_remove_at[w];
 }

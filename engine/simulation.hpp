@@ -15,7 +15,9 @@
 #include "engine/stability.hpp"
 #include "kernels/neighbor_list.hpp"
 #include "kernels/periodic_box.hpp"
+#include "kernels/reduction.hpp"
 #include "kernels/wall.hpp"
+#include "kernels/wall_slot_list.hpp"
 
 #include <cstdint>
 #include <functional>
@@ -103,6 +105,10 @@ class Simulation {
   const ContactStore& contacts() const { return contacts_; }
   const std::vector<ClumpTemplate>& templates() const { return templates_; }
   const std::vector<Wall>& walls() const { return walls_; }
+  /// The wall contacts' forces and torques as the sums read them.
+  WallForces wall_forces() const {
+    return {wall_slots_.start, wall_slots_.wall, wall_slots_.force, wall_slots_.torque, wall_active_};
+  }
   const PeriodicBox& periodic_box() const { return box_; }
   const StabilityLimit& stability() const { return stability_; }
   double skin() const { return skin_; }
@@ -127,7 +133,8 @@ class Simulation {
   void update_wall_activity();
   void set_clump_margins();
   bool list_may_be_stale(const ListStaleness& moved) const;
-  void find_near_walls();
+  /// The wall slots for the elements at position_at_rebuild_ (at a rebuild), history carried over.
+  void build_wall_slots();
   /// The end of a step for contact model Model (false, doing nothing, if that is
   /// not this simulation's model): wall contacts, sums to elements and clumps and
   /// the closing half kick in one pass over clumps.
@@ -135,11 +142,7 @@ class Simulation {
   bool finish_step(double dt);
   void check_initial_overlaps() const;
   BodyView body_view() const;
-  /// Every wall's slots, wall-major (slot w * elements + e).
-  WallSlots all_wall_slots();
-  /// The slots of wall w alone, indexed by element.
-  WallSlots wall_slots(std::size_t w);
-  /// Walls' force passes, one after another, for the active walls.
+  /// The wall pass of this simulation's model over every slot of an active wall.
   void wall_passes(const BodyView& body, double dt);
 
   SimulationParams params_;
@@ -162,18 +165,9 @@ class Simulation {
   std::vector<double> clump_margin_;  // m, per clump: its share of the list's cut-off beyond touching
   std::vector<double> reach_radius_;  // m, per element: radius + margin, the search's input
 
-  std::vector<Vec3> wall_force_, wall_torque_;
-  // Wall contact history by column, as in ContactStore: the rolling torque
-  // only where the model keeps one.
-  std::vector<Vec3> wall_spring_, wall_rolling_;
-  // Per wall slot: 0 when the slot is known to be zero (the element was apart
-  // from the wall at its last evaluation), so the fused pass neither rewrites
-  // nor adds it. Conservatively 1 after any path that does not keep it.
-  std::vector<std::uint8_t> wall_slot_live_;
-  // Per element, bit w (walls 0-31): the element may touch wall w before the
-  // next rebuild, or its slot is live; the fused pass skips the other walls.
-  // Conservatively all ones after any path that does not keep it.
-  std::vector<std::uint32_t> near_walls_;
+  // Wall contacts of the elements near each wall, rebuilt with the contact
+  // list; the spare list is the next build target.
+  WallSlotList wall_slots_, spare_wall_slots_;
   std::vector<std::uint8_t> wall_active_;
 
   StabilityLimit stability_;

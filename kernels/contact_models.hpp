@@ -51,7 +51,8 @@ struct ContactModelEntry {
   bool uses_cohesion;
   bool keeps_rolling_torque;
   void (*pair_pass)(const Executor&, const BodyView&, const ContactParams&, double, ContactStore&);
-  void (*wall_pass)(const Executor&, const BodyView&, const Wall&, const ContactParams&, double, WallSlots);
+  void (*wall_pass)(const Executor&, const BodyView&, std::span<const Wall>, std::span<const std::uint8_t>,
+                    const ContactParams&, double, const WallSlots&);
 };
 
 template <class Model>

@@ -4,13 +4,8 @@ namespace regolith {
 
 void reduce_to_elements(const Executor& exec, const ContactStore& contacts, const WallForces& walls,
                         std::span<Vec3> element_force, std::span<Vec3> element_torque) {
-  const std::size_t n = element_force.size();
-  std::vector<std::size_t> on;
-  for (std::size_t w = 0; w < walls.active.size(); ++w)
-    if (walls.active[w]) on.push_back(w);
-  exec.for_range(n, 2048, [&](std::size_t begin, std::size_t end) {
-    for (std::size_t e = begin; e < end; ++e)
-      sum_element(contacts, walls, on, n, e, element_force[e], element_torque[e]);
+  exec.for_range(element_force.size(), 2048, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t e = begin; e < end; ++e) sum_element(contacts, walls, e, element_force[e], element_torque[e]);
   });
 }
 

@@ -17,14 +17,27 @@
 
 namespace regolith {
 
+/// The wall slots' outputs (kernels/wall_slot_list.hpp): element e's slots are
+/// [start[e], start[e+1]), in wall order; slot k belongs to wall[k].
 struct WallForces {
-  std::span<const Vec3> force;  // wall-major: slot w * elements + e
+  std::span<const std::uint32_t> start;
+  std::span<const std::uint32_t> wall;
+  std::span<const Vec3> force;
   std::span<const Vec3> torque;
   std::span<const std::uint8_t> active;  // per wall
 };
 
+/// Element e's wall slots of active walls added to f and t, in wall order.
+inline void add_element_walls(const WallForces& walls, std::size_t e, Vec3& f, Vec3& t) {
+  for (std::uint32_t k = walls.start[e]; k < walls.start[e + 1]; ++k)
+    if (walls.active[walls.wall[k]]) {
+      f += walls.force[k];
+      t += walls.torque[k];
+    }
+}
+
 /// Force and torque on element e from its row, its column and the active walls,
-/// in that fixed order. `walls_on` lists the active walls; n is the element count.
+/// in that fixed order.
 inline void sum_element_pairs(const ContactStore& contacts, std::size_t e, Vec3& f, Vec3& t) {
   f = Vec3::Zero();
   t = Vec3::Zero();
@@ -39,14 +52,11 @@ inline void sum_element_pairs(const ContactStore& contacts, std::size_t e, Vec3&
   }
 }
 
-inline void sum_element(const ContactStore& contacts, const WallForces& walls, std::span<const std::size_t> walls_on,
-                        std::size_t n, std::size_t e, Vec3& force, Vec3& torque) {
+inline void sum_element(const ContactStore& contacts, const WallForces& walls, std::size_t e, Vec3& force,
+                        Vec3& torque) {
   Vec3 f, t;
   sum_element_pairs(contacts, e, f, t);
-  for (std::size_t w : walls_on) {
-    f += walls.force[w * n + e];
-    t += walls.torque[w * n + e];
-  }
+  add_element_walls(walls, e, f, t);
   force = f;
   torque = t;
 }
@@ -104,22 +114,6 @@ void reduce_to_clumps_fused(const Executor& exec, const ContactStore& contacts, 
                             const ClumpRanges& ranges, std::span<Vec3> element_force, std::span<Vec3> element_torque,
                             std::span<Vec3> clump_force, std::span<Vec3> clump_torque, After&& after,
                             ElementWalls&& element_walls = nullptr) {
-  const std::size_t n = element_force.size();
-  // The active walls, without allocating for the usual few.
-  std::array<std::size_t, 16> few{};
-  std::vector<std::size_t> many;
-  std::size_t count = 0;
-  for (std::size_t w = 0; w < walls.active.size(); ++w)
-    if (walls.active[w]) {
-      if (count == few.size()) many.assign(few.begin(), few.end());
-      if (count < few.size())
-        few[count] = w;
-      else
-        many.push_back(w);
-      ++count;
-    }
-  const std::span<const std::size_t> on =
-      count <= few.size() ? std::span<const std::size_t>(few.data(), count) : std::span<const std::size_t>(many);
   exec.for_range(clump_force.size(), 1024, [&](std::size_t begin, std::size_t end) {
     // Elements are summed in blocks of consecutive ids, across clumps (spheres
     // are clumps of one), each block holding the elements up to the range's last.
@@ -139,10 +133,7 @@ void reduce_to_clumps_fused(const Executor& exec, const ContactStore& contacts, 
         }
         const std::uint32_t k = e - block;
         if constexpr (std::is_same_v<std::decay_t<ElementWalls>, std::nullptr_t>) {
-          for (std::size_t w : on) {
-            fe[k] += walls.force[w * n + e];
-            te[k] += walls.torque[w * n + e];
-          }
+          add_element_walls(walls, e, fe[k], te[k]);
         } else {
           element_walls(std::size_t{e}, fe[k], te[k]);
         }

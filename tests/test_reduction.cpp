@@ -22,9 +22,13 @@ struct Specimen {
   std::vector<Vec3> element_position;
   std::vector<Vec3> clump_position;
   ContactStore contacts;
+  std::vector<std::uint32_t> wall_start;  // element e's wall slots: [wall_start[e], wall_start[e+1])
+  std::vector<std::uint32_t> wall_of;
   std::vector<Vec3> wall_force;
   std::vector<Vec3> wall_torque;
   std::vector<std::uint8_t> wall_active;
+
+  WallForces walls() const { return {wall_start, wall_of, wall_force, wall_torque, wall_active}; }
 };
 
 Vec3 random_vector(std::mt19937_64& rng) {
@@ -71,9 +75,16 @@ Specimen make_specimen(const std::vector<std::uint32_t>& sizes, std::uint64_t se
   c.column_pairs.resize(c.second.size());
   std::vector<ContactId> fill(c.column_start.begin(), c.column_start.end() - 1);
   for (ContactId p = 0; p < c.second.size(); ++p) c.column_pairs[fill[c.second[p]]++] = p;
-  for (std::size_t k = 0; k < 2 * n; ++k) {
-    s.wall_force.push_back(random_vector(rng));
-    s.wall_torque.push_back(random_vector(rng));
+  // Slots for a random subset of the two walls, in wall order, as the slot list keeps them.
+  s.wall_start.push_back(0);
+  for (std::size_t e = 0; e < n; ++e) {
+    for (std::uint32_t w = 0; w < 2; ++w)
+      if (std::uniform_int_distribution<int>(0, 1)(rng) == 1) {
+        s.wall_of.push_back(w);
+        s.wall_force.push_back(random_vector(rng));
+        s.wall_torque.push_back(random_vector(rng));
+      }
+    s.wall_start.push_back(static_cast<std::uint32_t>(s.wall_of.size()));
   }
   s.wall_active = {1, 0};
   return s;
@@ -92,8 +103,7 @@ Sums separate_passes(const Specimen& s) {
            std::vector<Vec3>(s.first_element.size()),
            std::vector<Vec3>(s.first_element.size()),
            {}};
-  reduce_to_elements(exec, s.contacts, WallForces{s.wall_force, s.wall_torque, s.wall_active}, out.element_force,
-                     out.element_torque);
+  reduce_to_elements(exec, s.contacts, s.walls(), out.element_force, out.element_torque);
   reduce_to_clumps(exec, s.element_position, out.element_force, out.element_torque, s.clump_position,
                    ClumpRanges{s.first_element, s.element_count}, out.clump_force, out.clump_torque);
   return out;
@@ -105,9 +115,9 @@ Sums fused_pass(const Specimen& s, int threads) {
   Sums out{std::vector<Vec3>(n), std::vector<Vec3>(n), std::vector<Vec3>(s.first_element.size()),
            std::vector<Vec3>(s.first_element.size()), std::vector<std::size_t>(s.first_element.size(), 0)};
   std::vector<Vec3> seen_force(s.first_element.size());
-  reduce_to_clumps_fused(exec, s.contacts, WallForces{s.wall_force, s.wall_torque, s.wall_active}, s.element_position,
-                         s.clump_position, ClumpRanges{s.first_element, s.element_count}, out.element_force,
-                         out.element_torque, out.clump_force, out.clump_torque, [&](std::size_t c) {
+  reduce_to_clumps_fused(exec, s.contacts, s.walls(), s.element_position, s.clump_position,
+                         ClumpRanges{s.first_element, s.element_count}, out.element_force, out.element_torque,
+                         out.clump_force, out.clump_torque, [&](std::size_t c) {
                            // after(c) runs once, with the clump's sums already in place.
                            ++out.after_calls[c];
                            seen_force[c] = out.clump_force[c];
