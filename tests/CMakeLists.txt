@@ -23,7 +23,8 @@ set(REGOLITH_TEST_TOPICS
     test_skin_invariance
     test_spatial_order
     test_reduction
-    test_step_allocation)
+    test_step_allocation
+    test_wall_slot_list)
 
 foreach(topic IN LISTS REGOLITH_TEST_TOPICS)
   add_executable(${topic} ${topic}.cpp)
