@@ -17,6 +17,7 @@ option(REGOLITH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanit
 include(GNUInstallDirs)
 include(cmake/Warnings.cmake)
 include(cmake/Sanitizers.cmake)
+include(cmake/Arch.cmake)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(TBB REQUIRED)
