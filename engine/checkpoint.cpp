@@ -11,7 +11,7 @@
 namespace regolith {
 namespace {
 
-constexpr char kMagic[8] = {'R', 'G', 'L', 'C', 'K', 'P', 'T', '2'};
+constexpr char kMagic[8] = {'R', 'G', 'L', 'C', 'K', 'P', 'T', '3'};
 constexpr std::uint32_t kByteOrderMark = 0x01020304u;
 
 struct Writer {
@@ -96,7 +96,7 @@ void each_array(Io& io, State& s) {
   io.vec(s.clump_margin);
   io.vec(s.contacts.first);
   io.vec(s.contacts.second);
-  io.vec(s.contacts.image_offset);
+  io.vec(s.contacts.image_shift);
   io.vec(s.contacts.image_key);
   io.history(s.contacts.tangential_spring, s.contacts.rolling_torque);
   io.vec(s.contacts.row_start);

@@ -8,15 +8,24 @@
 #include "engine/types.hpp"
 #include "kernels/contact_law.hpp"
 
+#include <array>
+#include <cstdint>
 #include <vector>
 
 namespace regolith {
 
+/// Periodic images crossed along x, y and z, and a pad byte.
+using ImageShift = std::array<std::int8_t, 4>;
+
 struct ContactStore {
   std::vector<ElementId> first;
   std::vector<ElementId> second;
-  /// Added to the stored position of `second` to get the image that touches `first`.
-  std::vector<Vec3> image_offset;
+  /// Periods to add to the stored position of `second`, per axis, to get the
+  /// image that touches `first` (a byte each: a pair spans a period or two at
+  /// most); image_offset(p) is the offset itself.
+  std::vector<ImageShift> image_shift;
+  /// The box length along each periodic axis, 0 along open ones.
+  Vec3 period = Vec3::Zero();
   /// Relative periodic image of the pair in unwrapped coordinates. Invariant when
   /// a clump is wrapped back into the box, so it keys history together with the
   /// element ids: a pair touching directly and through an image at once holds
@@ -43,6 +52,13 @@ struct ContactStore {
   std::vector<Vec3> torque_on_second;
 
   std::size_t size() const { return first.size(); }
+
+  /// Added to the stored position of `second`: the value PeriodicBox::offset
+  /// gives for the same shift, bit for bit.
+  Vec3 image_offset(std::size_t p) const {
+    const ImageShift& s = image_shift[p];
+    return Vec3(s[0] * period[0], s[1] * period[1], s[2] * period[2]);
+  }
 };
 
 /// Gives `to` the buffers of `from` that a rebuild writes afresh and that the
@@ -52,7 +68,7 @@ struct ContactStore {
 /// `from` is then fit only to be merged from.
 inline void hand_over_rebuilt_buffers(ContactStore& from, ContactStore& to) {
   from.first.swap(to.first);
-  from.image_offset.swap(to.image_offset);
+  from.image_shift.swap(to.image_shift);
   from.column_start.swap(to.column_start);
   from.column_pairs.swap(to.column_pairs);
   from.force_on_first.swap(to.force_on_first);

@@ -198,7 +198,7 @@ void Simulation::check_initial_overlaps() const {
   for (std::size_t p = 0; p < contacts_.size(); ++p) {
     const ElementId i = contacts_.first[p];
     const ElementId j = contacts_.second[p];
-    const double dist = (elements_.position[j] + contacts_.image_offset[p] - elements_.position[i]).norm();
+    const double dist = (elements_.position[j] + contacts_.image_offset(p) - elements_.position[i]).norm();
     const double overlap = elements_.radius[i] + elements_.radius[j] - dist;
     const double limit = tol * std::min(elements_.radius[i], elements_.radius[j]);
     if (overlap > limit)
@@ -465,6 +465,7 @@ void Simulation::restore_dynamic_state(DynamicState s) {
   else if (contacts_.rolling_torque.size() != contacts_.size())
     contacts_.rolling_torque.assign(contacts_.size(), Vec3::Zero());
   contacts_.keeps_rolling_torque = keeps;
+  for (int a = 0; a < 3; ++a) contacts_.period[a] = box_.periodic[a] ? box_.length(a) : 0.0;
   // The dense wall slots as a full list, each slot live unless all zero; the
   // build then keeps those and the ones near their walls, as a rebuild would.
   const bool rolling_given = s.wall_rolling.size() == nw;

@@ -19,7 +19,7 @@ namespace regolith {
 struct Candidate {
   ElementId second;
   Image key;    // image shift in unwrapped coordinates: the history key
-  Vec3 offset;  // added to the stored position of `second`
+  Image shift;  // periods added to the stored position of `second` (PeriodicBox::offset)
 };
 
 /// Fixed chunks of elements, each searched whole by one task.

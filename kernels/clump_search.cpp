@@ -133,7 +133,7 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
         for (ElementId j = std::max<ElementId>(grid.clump_first[b], static_cast<ElementId>(i + 1)); j < last; ++j) {
           const double reach = radius_i + in.radius[j] + skin;
           if ((in.position[j] + offset - xi).squaredNorm() >= reach * reach) continue;
-          out.push_back({j, key, offset});
+          out.push_back({j, key, shift});
         }
       }
       sort_row(out, row_begin);

@@ -36,7 +36,7 @@ void search_by_element(const Executor& exec, const NeighborInput& in, const Peri
                                // same shift in unwrapped coordinates as the history key.
                                const Image stored_shift = shift - grid.wrap[j] + grid.wrap[i];
                                const Image key = stored_shift - in.clump_image[in.owner[j]] + in.clump_image[owner_i];
-                               out.push_back({j, key, box.offset(stored_shift)});
+                               out.push_back({j, key, stored_shift});
                              }
                            });
       sort_row(out, row_begin);

@@ -27,6 +27,19 @@ void size_for_overwrite(std::vector<T>& v, std::size_t n) {
   v.resize(n);
 }
 
+/// A pair's image shift in a byte per axis (TBB passes the exception on).
+ImageShift narrow_shift(const Image& shift) {
+  ImageShift out{};
+  for (int a = 0; a < 3; ++a) {
+    if (shift[a] < -127 || shift[a] > 127)
+      throw std::runtime_error(
+          "contact detection: a pair spans more than 127 periods; the periodic box is far "
+          "smaller than the contact cut-off");
+    out[a] = static_cast<std::int8_t>(shift[a]);
+  }
+  return out;
+}
+
 }  // namespace
 
 std::size_t CellGrid::reserved() const {
@@ -140,7 +153,8 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
     throw std::runtime_error("contact detection: too many candidate pairs (" + std::to_string(pairs) + ")");
   size_for_overwrite(fresh.first, pairs);
   size_for_overwrite(fresh.second, pairs);
-  size_for_overwrite(fresh.image_offset, pairs);
+  size_for_overwrite(fresh.image_shift, pairs);
+  for (int a = 0; a < 3; ++a) fresh.period[a] = box.periodic[a] ? box.length(a) : 0.0;
   size_for_overwrite(fresh.image_key, pairs);
   size_for_overwrite(fresh.tangential_spring, pairs);
   if (fresh.keeps_rolling_torque)
@@ -163,7 +177,7 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
         const Candidate& c = rows.found[chunk][src];
         fresh.first[p] = static_cast<ElementId>(i);
         fresh.second[p] = c.second;
-        fresh.image_offset[p] = c.offset;
+        fresh.image_shift[p] = narrow_shift(c.shift);
         fresh.image_key[p] = c.key;
         // Merge: both rows are sorted by (second, key).
         while (old < old_end && key_less(previous.second[old], previous.image_key[old], c.second, c.key)) ++old;

@@ -30,7 +30,7 @@ template <class Model>
       const ElementId i = contacts.first[p];
       const ElementId j = contacts.second[p];
       const Vec3 xi = body.element_position[i];
-      const Vec3 xj = body.element_position[j] + contacts.image_offset[p];
+      const Vec3 xj = body.element_position[j] + contacts.image_offset(p);
       const Vec3 d = xj - xi;
       const double ri = body.element_radius[i];
       const double rj = body.element_radius[j];

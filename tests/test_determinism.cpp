@@ -170,9 +170,9 @@ TEST(Memory, PreviousListHoldsOnlyTheMergeKeys) {
   // spring alone, in both lists.
   const double merge_bytes = sizeof(ElementId) + sizeof(Image) + sizeof(Vec3);
   EXPECT_LE(static_cast<double>(s.memory.spare_contacts), 1.25 * merge_bytes * pairs + rows);
-  // ids 8, image offset 24 and key 12, spring 24, outputs 72, transposed index 4.
+  // ids 8, image shift 4 and key 12, spring 24, outputs 72, transposed index 4.
   const double list_bytes =
-      2 * sizeof(ElementId) + sizeof(Vec3) + sizeof(Image) + sizeof(Vec3) + 3 * sizeof(Vec3) + sizeof(ContactId);
+      2 * sizeof(ElementId) + sizeof(ImageShift) + sizeof(Image) + sizeof(Vec3) + 3 * sizeof(Vec3) + sizeof(ContactId);
   EXPECT_GE(static_cast<double>(s.memory.contacts), list_bytes * pairs);
   EXPECT_LE(static_cast<double>(s.memory.contacts), 1.25 * list_bytes * pairs + 3.0 * rows);
   EXPECT_EQ(s.memory.total(), s.memory.elements + s.memory.clumps + s.memory.walls + s.memory.contacts +

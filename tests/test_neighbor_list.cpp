@@ -132,7 +132,7 @@ CellGrid expect_matches_brute_force(const Cloud& c) {
       ++missing;
       continue;
     }
-    EXPECT_LT((fresh.image_offset[it->second] - e.offset).norm(), 1e-15);
+    EXPECT_LT((fresh.image_offset(it->second) - e.offset).norm(), 1e-15);
   }
   for (const auto& [k, p] : got) extra += want.count(k) == 0;
   EXPECT_EQ(missing, 0u);
@@ -236,7 +236,7 @@ void expect_same_list_for_one_and_two_threads(const Cloud& c) {
   EXPECT_EQ(one.column_pairs, two.column_pairs);
   for (std::size_t p = 0; p < one.size(); ++p) {
     ASSERT_EQ(one.image_key[p], two.image_key[p]);
-    ASSERT_EQ(one.image_offset[p], two.image_offset[p]);
+    ASSERT_EQ(one.image_shift[p], two.image_shift[p]);
   }
 }
 

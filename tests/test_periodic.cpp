@@ -132,7 +132,7 @@ TEST(Periodic, PairTouchingDirectlyAndThroughImageHoldsTwoContacts) {
   EXPECT_EQ(sim.touching_pairs(), 2u);
   for (std::size_t p : pair) {
     // The image offset brings element 1 to 1.9 R from element 0, one way or the other.
-    const Vec3 sep = sim.elements().position[1] + sim.contacts().image_offset[p] - sim.elements().position[0];
+    const Vec3 sep = sim.elements().position[1] + sim.contacts().image_offset(p) - sim.elements().position[0];
     EXPECT_NEAR(std::abs(sep.y()), 1.9 * DoubleImage::r, 1e-15);
   }
 }
