@@ -2,6 +2,7 @@
 
 #include "engine/lattice_fill.hpp"
 #include "engine/random.hpp"
+#include "engine/spatial_order.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -126,10 +127,21 @@ Column make_column(const ColumnSpec& spec, const std::filesystem::path& cache) {
   col.depth = kDepth * static_cast<double>(tiles);
   col.sim = std::make_unique<Simulation>(column_sim(spec.threads, col.width, col.depth));
   for (const auto& t : b.templates) col.sim->add_template(t);
+  // The grains of all tiles in space-filling-curve order, as a program that
+  // embeds the engine should add them (engine/spatial_order.hpp): a grain's
+  // neighbours then sit near it in memory, across tiles too.
+  std::vector<BlockClump> all;
   for (std::size_t tile = 0; tile < tiles; ++tile)
     for (const auto& c : b.clumps)
-      col.sim->add_clump(c.shape,
-                         ClumpInit{c.position + Vec3(0, kDepth * static_cast<double>(tile), 0), c.orientation});
+      all.push_back({c.shape, c.position + Vec3(0, kDepth * static_cast<double>(tile), 0), c.orientation});
+  std::vector<Vec3> centres;
+  double bounding_sum = 0.0;
+  for (const BlockClump& c : all) {
+    centres.push_back(c.position);
+    bounding_sum += b.templates[c.shape].bounding_radius();
+  }
+  for (std::size_t k : spatial_order(centres, 2.0 * bounding_sum / static_cast<double>(all.size())))
+    col.sim->add_clump(all[k].shape, ClumpInit{all[k].position, all[k].orientation});
   if (spec.phase == Phase::flowing) col.sim->remove_wall_at(2, 0.0);
   col.sim->initialize();
   return col;
