@@ -5,6 +5,16 @@
 # bits as plain x86-64 and is about 4% faster on the peer cases (docs/benchmarks.md).
 # REGOLITH_AVX2: AUTO (on when the build machine has AVX2: a source build runs
 # where it is built), ON, or OFF (binaries for any x86-64).
+# Eigen aligns fixed-size objects (Quaterniond, Vector4d) to the widest vector
+# the compiler may use, so code built with and without AVX would disagree on
+# the layout of every struct holding one. Pinning the alignment to 16 bytes
+# keeps that layout the same for this build and for every program that embeds
+# it (the exported targets carry the definition, cmake/Install.cmake), whatever
+# their flags; Eigen then uses 16-byte packets for fixed-size objects, as a
+# plain x86-64 build does.
+set(REGOLITH_EIGEN_ABI EIGEN_MAX_ALIGN_BYTES=16)
+add_compile_definitions(${REGOLITH_EIGEN_ABI})
+
 set(REGOLITH_AVX2 AUTO CACHE STRING "Compile for AVX2 without FMA: AUTO, ON or OFF")
 set_property(CACHE REGOLITH_AVX2 PROPERTY STRINGS AUTO ON OFF)
 add_compile_options(-ffp-contract=off)

@@ -3,6 +3,10 @@
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
+# Programs that embed regolith must see Eigen's objects laid out as it does (cmake/Arch.cmake).
+foreach(target regolith_engine regolith_kernels regolith_preprocessing)
+  set_property(TARGET ${target} APPEND PROPERTY INTERFACE_COMPILE_DEFINITIONS ${REGOLITH_EIGEN_ABI})
+endforeach()
 install(TARGETS regolith_engine regolith_kernels regolith_atomic_file regolith_preprocessing
         EXPORT regolithTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
