@@ -21,6 +21,10 @@ namespace {
 std::atomic<std::size_t> heap_calls{0};
 }  // namespace
 
+// These replace the global operators, so free() does match this operator new
+// (malloc); GCC's -Wmismatched-new-delete cannot see that once it inlines them.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t size) {
   heap_calls.fetch_add(1, std::memory_order_relaxed);
   if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
@@ -28,6 +32,7 @@ void* operator new(std::size_t size) {
 }
 void operator delete(void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#pragma GCC diagnostic pop
 
 namespace regolith::test {
 namespace {
