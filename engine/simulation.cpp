@@ -465,7 +465,7 @@ void Simulation::restore_dynamic_state(DynamicState s) {
   else if (contacts_.rolling_torque.size() != contacts_.size())
     contacts_.rolling_torque.assign(contacts_.size(), Vec3::Zero());
   contacts_.keeps_rolling_torque = keeps;
-  for (int a = 0; a < 3; ++a) contacts_.period[a] = box_.periodic[a] ? box_.length(a) : 0.0;
+  contacts_.period = box_.periods();
   // The dense wall slots as a full list, each slot live unless all zero; the
   // build then keeps those and the ones near their walls, as a rebuild would.
   const bool rolling_given = s.wall_rolling.size() == nw;

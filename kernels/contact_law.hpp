@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 
 namespace regolith {
 
@@ -36,6 +37,28 @@ struct PairKinematics {
 struct ContactHistory {
   Vec3 tangential_spring = Vec3::Zero();
   Vec3 rolling_torque = Vec3::Zero();
+};
+
+/// History as the lists store it, one column per quantity: the tangential
+/// spring of each contact, and the rolling torque only where the model keeps
+/// one (kRolling = Model::keeps_rolling_torque; the column is empty otherwise
+/// and a model that keeps none is handed a zero, which the compiler drops with
+/// the model inlined).
+struct HistoryColumns {
+  std::span<Vec3> tangential_spring;
+  std::span<Vec3> rolling_torque;
+
+  template <bool kRolling>
+  ContactHistory load(std::size_t k) const {
+    ContactHistory h{tangential_spring[k], Vec3::Zero()};
+    if constexpr (kRolling) h.rolling_torque = rolling_torque[k];
+    return h;
+  }
+  template <bool kRolling>
+  void store(std::size_t k, const ContactHistory& h) const {
+    tangential_spring[k] = h.tangential_spring;
+    if constexpr (kRolling) rolling_torque[k] = h.rolling_torque;
+  }
 };
 
 /// What a model returns: the force on i (j gets the opposite) and any extra

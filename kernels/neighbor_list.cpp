@@ -154,7 +154,7 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
   size_for_overwrite(fresh.first, pairs);
   size_for_overwrite(fresh.second, pairs);
   size_for_overwrite(fresh.image_shift, pairs);
-  for (int a = 0; a < 3; ++a) fresh.period[a] = box.periodic[a] ? box.length(a) : 0.0;
+  fresh.period = box.periods();
   size_for_overwrite(fresh.image_key, pairs);
   size_for_overwrite(fresh.tangential_spring, pairs);
   if (fresh.keeps_rolling_torque)

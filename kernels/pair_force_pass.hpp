@@ -25,6 +25,8 @@ template <class Model>
 [[gnu::flatten]] void pair_force_range(std::size_t begin, std::size_t end, const BodyView& body,
                                        const typename Model::Params& params, double dt, ContactStore& contacts) {
   const Model model{};
+  constexpr bool kRolling = Model::keeps_rolling_torque;
+  const HistoryColumns history{contacts.tangential_spring, contacts.rolling_torque};
   {
     for (std::size_t p = begin; p < end; ++p) {
       const ElementId i = contacts.first[p];
@@ -38,8 +40,7 @@ template <class Model>
       const double dist2 = d.squaredNorm();
       if (dist2 >= touch * touch) {
         // Apart: the contact is over and its tangential spring released.
-        contacts.tangential_spring[p].setZero();
-        if constexpr (Model::keeps_rolling_torque) contacts.rolling_torque[p].setZero();
+        history.store<kRolling>(p, ContactHistory{});
         contacts.force_on_first[p].setZero();
         if constexpr (ActsApart<Model>) {
           // A pull along the line of centres has no moment about either centre.
@@ -65,13 +66,9 @@ template <class Model>
       const Vec3 vj = body.point_velocity(j, body.element_arm(j) - arm_j * g.normal);
       const Vec3 wi = body.clump_angular_velocity[body.element_owner[i]];
       const Vec3 wj = body.clump_angular_velocity[body.element_owner[j]];
-      // A model that keeps no rolling torque gets a zero one, which the
-      // compiler drops with the model inlined.
-      ContactHistory h{contacts.tangential_spring[p], Vec3::Zero()};
-      if constexpr (Model::keeps_rolling_torque) h.rolling_torque = contacts.rolling_torque[p];
+      ContactHistory h = history.load<kRolling>(p);
       const ContactForce f = model(g, PairKinematics{vj - vi, wj - wi}, params, dt, h);
-      contacts.tangential_spring[p] = h.tangential_spring;
-      if constexpr (Model::keeps_rolling_torque) contacts.rolling_torque[p] = h.rolling_torque;
+      history.store<kRolling>(p, h);
       const Vec3 n_cross_f = g.normal.cross(f.force_on_i);
       contacts.force_on_first[p] = f.force_on_i;
       contacts.torque_on_first[p] = arm_i * n_cross_f + f.couple_on_i;

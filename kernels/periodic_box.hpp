@@ -30,6 +30,11 @@ struct PeriodicBox {
     const auto along = [&](int a) { return periodic[a] ? shift[a] * length(a) : 0.0; };
     return Vec3(along(0), along(1), along(2));
   }
+  /// The length along each periodic axis, 0 along open ones: offset(s) is s times it, axis by axis.
+  Vec3 periods() const {
+    const auto along = [&](int a) { return periodic[a] ? length(a) : 0.0; };
+    return Vec3(along(0), along(1), along(2));
+  }
 };
 
 }  // namespace regolith

@@ -19,12 +19,13 @@ template <class Model>
 inline bool wall_contact(const Model& model, const BodyView& body, const Wall& wall,
                          const typename Model::Params& params, double dt, std::size_t e, const WallSlots& slots,
                          std::size_t k) {
+  constexpr bool kRolling = Model::keeps_rolling_torque;
+  const HistoryColumns history{slots.tangential_spring, slots.rolling_torque};
   const ElementId id = static_cast<ElementId>(e);
   const double r = body.element_radius[e];
   ContactGeometry g{};
   if (!wall.touch(body.element_position[e], r, g)) {
-    slots.tangential_spring[k].setZero();
-    if constexpr (Model::keeps_rolling_torque) slots.rolling_torque[k].setZero();
+    history.store<kRolling>(k, ContactHistory{});
     slots.force[k].setZero();
     slots.torque[k].setZero();
     return false;
@@ -32,12 +33,10 @@ inline bool wall_contact(const Model& model, const BodyView& body, const Wall& w
   g.effective_radius = r;
   const double arm = r - 0.5 * g.overlap;
   const Vec3 v = body.point_velocity(id, body.element_arm(id) + arm * g.normal);
-  ContactHistory h{slots.tangential_spring[k], Vec3::Zero()};
-  if constexpr (Model::keeps_rolling_torque) h.rolling_torque = slots.rolling_torque[k];
+  ContactHistory h = history.load<kRolling>(k);
   const ContactForce f =
       model(g, PairKinematics{-v, -body.clump_angular_velocity[body.element_owner[e]]}, params, dt, h);
-  slots.tangential_spring[k] = h.tangential_spring;
-  if constexpr (Model::keeps_rolling_torque) slots.rolling_torque[k] = h.rolling_torque;
+  history.store<kRolling>(k, h);
   slots.force[k] = f.force_on_i;
   slots.torque[k] = arm * g.normal.cross(f.force_on_i) + f.couple_on_i;
   return true;
