@@ -21,6 +21,7 @@ int collapse_command(const CollapseOptions& o, const CommonOptions& common) {
   job.threads = common.threads;
   job.quiet = common.quiet;
   job.plot = !o.no_plot;
+  job.timing = o.timing;
   if (!o.resume.empty()) {
     if (!o.scenario.empty() || !o.preset.empty() || !o.overrides.empty())
       throw ScenarioError("--resume: the run's own scenario.toml is used; give no SCENARIO, --preset or --set");

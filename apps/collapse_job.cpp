@@ -17,12 +17,24 @@ const char* phase_name(CollapsePhase p) {
   return p == CollapsePhase::settling ? "settling" : p == CollapsePhase::flowing ? "flowing" : "done";
 }
 
+// "integrate 24% rebuild 14% pairs 27% finish 35% of 312.1 s": where the wall
+// time of these steps went.
+std::string timing_text(const StepTimings& t) {
+  const double total = t.total() > 0.0 ? t.total() : 1.0;
+  char text[160];
+  std::snprintf(text, sizeof text, "integrate %.0f%%  rebuild %.0f%%  pairs %.0f%%  finish %.0f%% of %.1f s",
+                100.0 * t.integrate / total, 100.0 * t.rebuild / total, 100.0 * t.pairs / total,
+                100.0 * t.finish / total, t.total());
+  return text;
+}
+
 // A progress line about once a second: simulated time, percent of the phase's
-// expected length, steps/s, kinetic energy, time left in the phase.
+// expected length, steps/s, kinetic energy, time left in the phase; with
+// `timing`, a second line with the step's parts since the last line.
 class CollapseProgress {
  public:
-  CollapseProgress(const CollapseScenario& s, double time_step, std::string label, bool quiet)
-      : s_(s), dt_(time_step), label_(std::move(label)), quiet_(quiet) {}
+  CollapseProgress(const CollapseScenario& s, const Simulation& sim, std::string label, bool quiet, bool timing)
+      : s_(s), sim_(sim), dt_(sim.params().time_step), label_(std::move(label)), quiet_(quiet), timing_(timing) {}
   void operator()(const CollapseStatus& st) {
     if (quiet_) return;
     const auto now = Clock::now();
@@ -39,14 +51,23 @@ class CollapseProgress {
         stderr, "  [%s] %-8s t = %.4f s (%3.0f%% of %.2f s)  %7.0f steps/s  KE = %.3e J (%.1e of m g d)  ETA %4.0f s\n",
         label_.c_str(), phase_name(st.phase), st.time, 100.0 * std::min(1.0, phase_time / phase_end), phase_end, rate,
         st.kinetic_energy, st.energy_ratio, left);
+    if (timing_) {
+      const StepTimings t = sim_.step_timings() - last_timings_;
+      std::fprintf(stderr, "  [%s] timing %llu steps: %s\n", label_.c_str(), static_cast<unsigned long long>(t.steps),
+                   timing_text(t).c_str());
+      last_timings_ = sim_.step_timings();
+    }
   }
 
  private:
   using Clock = std::chrono::steady_clock;
   const CollapseScenario& s_;
+  const Simulation& sim_;
   double dt_;
   std::string label_;
   bool quiet_;
+  bool timing_;
+  StepTimings last_timings_;
   Clock::time_point last_ = Clock::now();
   std::uint64_t last_steps_ = 0;
 };
@@ -128,7 +149,7 @@ nlohmann::json run_collapse_job(const CollapseJob& job) {
   CollapseOutputs outputs;
   outputs.dir = job.out;
   outputs.checkpoint_every = job.checkpoint_every;
-  CollapseProgress progress(s, sim.params().time_step, job.label, job.quiet);
+  CollapseProgress progress(s, sim, job.label, job.quiet, job.timing);
   outputs.progress = [&](const CollapseStatus& st) { progress(st); };
   const CollapseResult r = run.run(outputs);
 
@@ -154,6 +175,12 @@ nlohmann::json run_collapse_job(const CollapseJob& job) {
       {"threads", Executor(job.threads).threads()},
       {"resumed", r.resumed},
       {"contact_list_rebuilds", r.rebuilds},
+      {"step_time_s",
+       {{"integrate", r.step_timings.integrate},
+        {"rebuild", r.step_timings.rebuild},
+        {"pairs", r.step_timings.pairs},
+        {"finish", r.step_timings.finish},
+        {"steps_timed", r.step_timings.steps}}},
       {"final_kinetic_energy_J", r.final_kinetic_energy},
       {"crest", {{"x_m", r.slope.x_top}, {"z_m", r.slope.z_top}}},
       {"toe", {{"x_m", r.slope.x_toe}, {"z_m", r.slope.z_toe}}},
@@ -181,6 +208,7 @@ nlohmann::json run_collapse_job(const CollapseJob& job) {
     std::printf("[%s] %s %.3f s after the gate opened (at t = %.3f s); %llu steps, %.1f s wall\n", job.label.c_str(),
                 r.at_rest ? "at rest" : "NOT at rest: max_time reached", r.time_to_rest, r.settle_time,
                 static_cast<unsigned long long>(r.steps), r.wall_seconds);
+    std::printf("[%s] step time: %s\n", job.label.c_str(), timing_text(r.step_timings).c_str());
   }
   if (!r.at_rest)
     std::fprintf(stderr, "regolith: warning: [%s] the heap was still moving at max_time (%.3g s after the gate)\n",

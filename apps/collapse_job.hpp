@@ -22,6 +22,7 @@ struct CollapseJob {
   int threads = 0;
   bool quiet = false;
   bool plot = true;
+  bool timing = false;             // progress lines also give the step's wall time by part
   std::string label = "collapse";  // prefix of the progress lines
 };
 

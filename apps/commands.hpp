@@ -40,6 +40,7 @@ struct CollapseOptions {
   double checkpoint_every = 0.0;
   std::filesystem::path resume;
   bool no_plot = false;
+  bool timing = false;
 };
 
 int collapse_command(const CollapseOptions& options, const CommonOptions& common);

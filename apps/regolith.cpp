@@ -144,6 +144,9 @@ int main(int argc, char** argv) {
   col_cmd->add_option("--resume", col.resume, "continue the killed run in this directory")
       ->check(CLI::ExistingDirectory);
   col_cmd->add_flag("--no-plot", col.no_plot, "skip heap.png (no python3 needed)");
+  col_cmd->add_flag("--timing", col.timing,
+                    "with each progress line, the wall time since the last by part of the step "
+                    "(integrate, rebuild, pairs, finish)");
   col_cmd->add_option("--threads", common.threads, "worker threads (default: all cores)");
   col_cmd->add_flag("--quiet", common.quiet, "no progress lines");
 

@@ -221,6 +221,7 @@ CollapseResult CollapseRun::run(const CollapseOutputs& out) {
   r.grains = specimen_.grains;
   r.spheres_total = sim.elements().size();
   r.rebuilds = sim.rebuilds();
+  r.step_timings = sim.step_timings();
   r.final_kinetic_energy = sim.kinetic_energy();
   r.snapshots = snapshots_;
   r.resumed = resumed_;

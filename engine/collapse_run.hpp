@@ -13,6 +13,7 @@
 #include "engine/collapse_specimen.hpp"
 #include "engine/heap_profile.hpp"
 #include "engine/snapshot_writer.hpp"
+#include "engine/step_timings.hpp"
 
 #include <filesystem>
 #include <functional>
@@ -58,6 +59,7 @@ struct CollapseResult {
   std::size_t grains = 0;
   std::size_t spheres_total = 0;  // elements in the run, floor layer included
   std::uint64_t rebuilds = 0;
+  StepTimings step_timings;  // this process's steps only, after a resume
   double final_kinetic_energy = 0.0;
   std::vector<SnapshotEntry> snapshots;
   bool resumed = false;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <sstream>
@@ -352,15 +353,28 @@ void Simulation::step(std::size_t count) {
   require(initialized_, "step: call initialize() first");
   const double dt = params_.time_step;
   const Vec3 gravity = params_.gravity;
+  // A clock read per part costs some 20 ns against a step of 1e-4 to 1e-2 s.
+  using Clock = std::chrono::steady_clock;
+  Clock::time_point last = Clock::now();
+  const auto lap = [&last](double& part) {
+    const Clock::time_point now = Clock::now();
+    part += std::chrono::duration<double>(now - last).count();
+    last = now;
+  };
   for (std::size_t k = 0; k < count; ++k) {
     // Half kick, drift and element placement in one pass over clumps; the same
     // arithmetic per clump as the separate passes, so the same bits.
     const ListStaleness moved =
         kick_drift_place(exec_, clumps_, elements_, gravity, 0.5 * dt, dt, position_at_rebuild_, clump_margin_);
     time_ = static_cast<double>(steps_ + 1) * dt;
-    if (list_may_be_stale(moved)) rebuild_contacts();
+    lap(timings_.integrate);
+    if (list_may_be_stale(moved)) {
+      rebuild_contacts();
+      lap(timings_.rebuild);
+    }
     model_->pair_pass(exec_, body_view(), params_.contact, dt, contacts_);
     update_wall_activity();
+    lap(timings_.pairs);
     // Wall contacts, sums to elements and clumps and the closing half kick in
     // one pass over clumps for the built-in models; otherwise the wall passes,
     // then the sums and the kick.
@@ -374,6 +388,8 @@ void Simulation::step(std::size_t count) {
                              [&](std::size_t c) { half_kick_clump(clumps_, c, gravity, 0.5 * dt); });
     }
     ++steps_;
+    lap(timings_.finish);
+    ++timings_.steps;
   }
 }
 

@@ -13,6 +13,7 @@
 #include "engine/parallel.hpp"
 #include "engine/parameters.hpp"
 #include "engine/stability.hpp"
+#include "engine/step_timings.hpp"
 #include "kernels/neighbor_list.hpp"
 #include "kernels/periodic_box.hpp"
 #include "kernels/reduction.hpp"
@@ -100,6 +101,8 @@ class Simulation {
   double time() const { return time_; }
   std::uint64_t steps_done() const { return steps_; }
   std::uint64_t rebuilds() const { return rebuilds_; }
+  /// Wall time spent in step() so far, by part (not restored with a state).
+  const StepTimings& step_timings() const { return timings_; }
   const ClumpStore& clumps() const { return clumps_; }
   const ElementStore& elements() const { return elements_; }
   const ContactStore& contacts() const { return contacts_; }
@@ -176,6 +179,7 @@ class Simulation {
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   std::uint64_t rebuilds_ = 0;
+  StepTimings timings_;
   bool initialized_ = false;
 };
 

@@ -24,7 +24,8 @@ set(REGOLITH_TEST_TOPICS
     test_spatial_order
     test_reduction
     test_step_allocation
-    test_wall_slot_list)
+    test_wall_slot_list
+    test_step_timings)
 
 foreach(topic IN LISTS REGOLITH_TEST_TOPICS)
   add_executable(${topic} ${topic}.cpp)
