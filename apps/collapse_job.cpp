@@ -17,14 +17,15 @@ const char* phase_name(CollapsePhase p) {
   return p == CollapsePhase::settling ? "settling" : p == CollapsePhase::flowing ? "flowing" : "done";
 }
 
-// "integrate 24% rebuild 14% pairs 27% finish 35% of 312.1 s": where the wall
-// time of these steps went.
+// "integrate 87.7 s (24%)  rebuild 45.4 s (13%)  pairs 100.7 s (28%)  finish
+// 128.8 s (36%)": where the wall time of these steps went.
 std::string timing_text(const StepTimings& t) {
   const double total = t.total() > 0.0 ? t.total() : 1.0;
-  char text[160];
-  std::snprintf(text, sizeof text, "integrate %.0f%%  rebuild %.0f%%  pairs %.0f%%  finish %.0f%% of %.1f s",
-                100.0 * t.integrate / total, 100.0 * t.rebuild / total, 100.0 * t.pairs / total,
-                100.0 * t.finish / total, t.total());
+  char text[200];
+  std::snprintf(text, sizeof text,
+                "integrate %.4g s (%.0f%%)  rebuild %.4g s (%.0f%%)  pairs %.4g s (%.0f%%)  finish %.4g s (%.0f%%)",
+                t.integrate, 100.0 * t.integrate / total, t.rebuild, 100.0 * t.rebuild / total, t.pairs,
+                100.0 * t.pairs / total, t.finish, 100.0 * t.finish / total);
   return text;
 }
 
