@@ -26,14 +26,15 @@ void rotate_free_lanes(std::size_t lanes, std::array<Quat*, kRotationLanes> orie
   // Implicit midpoint: l1 = l0 + dt * (m x I^-1 m), m = (l0 + l1) / 2, by fixed
   // point iteration (a contraction for |omega| dt << 1, as in any stable DEM step).
   std::array<Vec3, kRotationLanes> l0, l1;
-  std::array<double, kRotationLanes> scale{};
+  std::array<double, kRotationLanes> l0_norm2{}, tolerance2{};
   std::array<bool, kRotationLanes> iterating{};
   bool any = false;
   for (std::size_t k = 0; k < lanes; ++k) {
     l0[k] = body_l[k];
     l1[k] = l0[k];
-    scale[k] = l0[k].norm();
-    iterating[k] = scale[k] != 0.0;
+    l0_norm2[k] = l0[k].squaredNorm();
+    tolerance2[k] = 1e-30 * l0_norm2[k];  // |change| <= 1e-15 |l0|, squared
+    iterating[k] = l0_norm2[k] != 0.0;
     any = any || iterating[k];
   }
   for (int it = 0; it < 50 && any; ++it) {
@@ -42,14 +43,14 @@ void rotate_free_lanes(std::size_t lanes, std::array<Quat*, kRotationLanes> orie
       if (!iterating[k]) continue;
       const Vec3 mid = 0.5 * (l0[k] + l1[k]);
       const Vec3 next = l0[k] + dt * mid.cross(mid.cwiseQuotient(inertia[k]));
-      const double change = (next - l1[k]).norm();
+      const double change2 = (next - l1[k]).squaredNorm();
       l1[k] = next;
-      iterating[k] = !(change <= 1e-15 * scale[k]);  // NaN iterates on, as one body does
+      iterating[k] = !(change2 <= tolerance2[k]);  // NaN iterates on, as one body does
       any = any || iterating[k];
     }
   }
   for (std::size_t k = 0; k < lanes; ++k) {
-    if (scale[k] == 0.0) continue;
+    if (l0_norm2[k] == 0.0) continue;
     const Vec3 mid = 0.5 * (l0[k] + l1[k]);
     *orientation[k] = cayley_step(*orientation[k], mid.cwiseQuotient(inertia[k]), dt);
     body_l[k] = l1[k];

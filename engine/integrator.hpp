@@ -44,11 +44,12 @@ inline Vec3 world_angular_velocity(const Mat3& r, const Vec3& inertia, const Vec
 }
 
 /// The angular half kick of a body with unequal principal moments, given
-/// r = R(q): L += T h, returned as the new world-frame angular velocity.
+/// r = R(q): L += T h, returned as the new world-frame angular velocity. As
+/// omega += J^-1 T h with J^-1 = R I^-1 R^T: two rotations of a vector instead
+/// of four for taking omega to L and back.
 inline Vec3 kicked_angular_velocity(const Mat3& r, const Vec3& inertia, const Vec3& omega, const Vec3& torque,
                                     double h) {
-  const Vec3 l = r * body_angular_momentum(r, inertia, omega) + torque * h;
-  return world_angular_velocity(r, inertia, r.transpose() * l);
+  return omega + world_angular_velocity(r, inertia, r.transpose() * (torque * h));
 }
 
 /// One clump's half kick: v += (F/m + g) h, L += T h (nothing for a fixed clump).

@@ -94,11 +94,12 @@ struct ContactParams {
 /// Rotates a history vector into the current contact plane, keeping its length,
 /// so a rotating contact neither loses nor gains what it stores.
 inline Vec3 rotate_into_plane(const Vec3& v, const Vec3& n) {
-  const double len = v.norm();
-  if (len == 0.0) return v;
+  const double len2 = v.squaredNorm();
+  if (len2 == 0.0) return v;
   const Vec3 in_plane = v - v.dot(n) * n;
-  const double in_len = in_plane.norm();
-  return in_len > 0.0 ? Vec3(in_plane * (len / in_len)) : Vec3(Vec3::Zero());
+  const double in_len2 = in_plane.squaredNorm();
+  // One square root of the ratio instead of one per length.
+  return in_len2 > 0.0 ? Vec3(in_plane * std::sqrt(len2 / in_len2)) : Vec3(Vec3::Zero());
 }
 
 /// The paper's contact law (Table 3): linear spring and dashpot in the normal
@@ -123,9 +124,12 @@ inline Vec3 linear_spring_dashpot_force(const ContactGeometry& g, const PairKine
 
   Vec3 ft = p.kt * s + p.ct * vt;
   const double ft_max = p.friction * std::max(fn, 0.0);
-  const double ft_len = ft.norm();
-  if (ft_len > ft_max) {
+  const double ft_len2 = ft.squaredNorm();
+  // Squared lengths compared: a sticking contact (most of them in a packed bed)
+  // needs no square root.
+  if (ft_len2 > ft_max * ft_max) {
     // Sliding: cap at mu*Fn and shorten the spring to match the capped force.
+    const double ft_len = std::sqrt(ft_len2);
     ft = ft_len > 0.0 ? Vec3(ft * (ft_max / ft_len)) : Vec3(Vec3::Zero());
     // With kt = 0 (a purely viscous law) there is no spring to shorten.
     s = p.kt > 0.0 ? Vec3((ft - p.ct * vt) / p.kt) : Vec3(Vec3::Zero());

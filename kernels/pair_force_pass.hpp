@@ -58,7 +58,7 @@ template <class Model>
         continue;
       }
       const double dist = std::sqrt(dist2);
-      const ContactGeometry g{d / dist, touch - dist, ri * rj / touch};
+      const ContactGeometry g{d * (1.0 / dist), touch - dist, ri * rj / touch};
       // Contact point halfway through the overlap.
       const double arm_i = ri - 0.5 * g.overlap;
       const double arm_j = rj - 0.5 * g.overlap;

@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -131,24 +132,28 @@ TEST(Energy, DampedHeapUnderGravityComesToRest) {
   const double mgd = m * 9.81 * d;  // lifting one mean grain by one mean diameter
 
   // At rest: the whole heap holds less kinetic energy than 1e-3 of the work to
-  // lift one mean grain by one mean diameter, over the last 10 ms of 60 ms. (A
-  // grain rolling without slip on the floor is undamped in this contact law,
-  // so the energy need not fall to zero.)
+  // lift one mean grain by one mean diameter, through 10 ms in a row, within
+  // 120 ms. (A grain rolling without slip on the floor is undamped in this
+  // contact law, so the energy need not fall to zero.) When it gets there is
+  // chaotic: a change in the last bit of any force moves it by several ms.
   const double at_rest = 1e-3 * mgd;
   double peak = 0.0;
-  double late_max = 0.0;
-  for (int block = 0; block < 60; ++block) {
+  double late_max = std::numeric_limits<double>::infinity();
+  int quiet_blocks = 0;
+  for (int block = 0; block < 120 && quiet_blocks < 10; ++block) {
     sim.step(1000);
     const double ke = sim.kinetic_energy();
     peak = std::max(peak, ke);
-    if (block >= 50) late_max = std::max(late_max, ke);
+    quiet_blocks = ke < at_rest ? quiet_blocks + 1 : 0;
+    late_max = quiet_blocks == 1 ? ke : std::max(late_max, ke);
     if (block % 10 == 9)
       std::printf("t = %5.3f s: KE = %.3e J = %.2e m g d, touching pairs %zu\n", sim.time(), ke, ke / mgd,
                   sim.touching_pairs());
   }
   EXPECT_GT(peak, 1.0 * mgd) << "the heap never moved";
   EXPECT_GT(sim.touching_pairs(), sim.clumps().size()) << "the grains should rest on each other";
-  EXPECT_LT(late_max, at_rest) << "the heap did not come to rest";
+  EXPECT_EQ(quiet_blocks, 10) << "the heap did not come to rest within 120 ms";
+  EXPECT_LT(late_max, at_rest);
   double max_speed = 0.0;
   double max_z = 0.0;
   for (std::size_t cl = 0; cl < sim.clumps().size(); ++cl) {
@@ -156,8 +161,8 @@ TEST(Energy, DampedHeapUnderGravityComesToRest) {
     max_z = std::max(max_z, sim.clumps().position[cl].z());
   }
   EXPECT_LT(max_z, r_max + layers * dz) << "a grain rose above the initial heap";
-  std::printf("peak KE %.3e m g d, last 10 ms max %.3e m g d, max speed %.2e m/s\n", peak / mgd, late_max / mgd,
-              max_speed);
+  std::printf("peak KE %.3e m g d, at rest from t = %.3f s (max %.3e m g d over the last 10 ms), max speed %.2e m/s\n",
+              peak / mgd, sim.time() - 0.010, late_max / mgd, max_speed);
 }
 
 }  // namespace

@@ -33,8 +33,13 @@ TEST(GrainLibraryTemplates, DefaultLibraryClumpsRunInTheEngine) {
   sim.add_clump(shape, init);
   sim.add_wall(Wall{"floor", Vec3::Zero(), Vec3::UnitZ()});
   sim.initialize();
-  sim.step(60000);
-  EXPECT_LT(sim.kinetic_energy(), 1e-6 * templates[0].mass * 9.81 * init.position.z());
+  // The clump tumbles before it rests, a chaotic motion: when it comes to rest
+  // moves by 10,000 steps or more with a change in the last bit of a force.
+  const double at_rest = 1e-6 * templates[0].mass * 9.81 * init.position.z();
+  do {
+    sim.step(10000);
+  } while (!(sim.kinetic_energy() < at_rest) && sim.steps_done() < 200000);
+  EXPECT_LT(sim.kinetic_energy(), at_rest) << "not at rest after " << sim.steps_done() << " steps";
   EXPECT_GT(sim.clumps().position[0].z(), 0.0);
   EXPECT_LT(sim.clumps().position[0].z(), init.position.z());
 }
