@@ -7,7 +7,7 @@ target_link_libraries(regolith_atomic_file PRIVATE $<BUILD_INTERFACE:regolith_wa
 set_target_properties(regolith_atomic_file PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME atomic_file)
 
 # State, integration and the Simulation that composes them; the public library.
-add_library(regolith_engine clump_template.cpp stability.cpp integrator.cpp simulation.cpp
+add_library(regolith_engine clump_template.cpp stability.cpp integrator.cpp simulation.cpp simulation_state.cpp
             particle_csv.cpp scenario_keys.cpp run_scenario.cpp lattice_fill.cpp grain_library_templates.cpp
             collapse_scenario.cpp collapse_specimen.cpp random_placement.cpp heap_profile.cpp
             checkpoint.cpp snapshot_writer.cpp collapse_run.cpp diagnosis_fit.cpp memory_use.cpp

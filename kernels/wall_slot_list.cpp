@@ -53,4 +53,45 @@ void build_wall_slot_list(const Executor& exec, std::span<const Wall> walls, con
   });
 }
 
+DenseWallTables dense_wall_tables(const WallSlotList& slots, std::size_t walls, std::size_t elements) {
+  const std::size_t dense = walls * elements;
+  DenseWallTables out;
+  out.force.assign(dense, Vec3::Zero());
+  out.torque.assign(dense, Vec3::Zero());
+  out.tangential_spring.assign(dense, Vec3::Zero());
+  out.rolling_torque.assign(slots.keeps_rolling_torque ? dense : 0, Vec3::Zero());
+  for (std::size_t e = 0; e < elements; ++e)
+    for (std::uint32_t k = slots.start[e]; k < slots.start[e + 1]; ++k) {
+      const std::size_t at = slots.wall[k] * elements + e;
+      out.force[at] = slots.force[k];
+      out.torque[at] = slots.torque[k];
+      out.tangential_spring[at] = slots.tangential_spring[k];
+      if (slots.keeps_rolling_torque) out.rolling_torque[at] = slots.rolling_torque[k];
+    }
+  return out;
+}
+
+WallSlotList wall_slots_of_dense(const DenseWallTables& dense, std::size_t walls, std::size_t elements,
+                                 bool keeps_rolling_torque) {
+  const bool rolling_given = dense.rolling_torque.size() == walls * elements;
+  WallSlotList all;
+  all.keeps_rolling_torque = keeps_rolling_torque;
+  all.start.resize(elements + 1);
+  for (std::size_t e = 0; e <= elements; ++e) all.start[e] = static_cast<std::uint32_t>(e * walls);
+  for (std::size_t e = 0; e < elements; ++e)
+    for (std::uint32_t w = 0; w < walls; ++w) {
+      const std::size_t at = w * elements + e;
+      const Vec3 rolling = keeps_rolling_torque && rolling_given ? dense.rolling_torque[at] : Vec3(Vec3::Zero());
+      all.wall.push_back(w);
+      all.force.push_back(dense.force[at]);
+      all.torque.push_back(dense.torque[at]);
+      all.tangential_spring.push_back(dense.tangential_spring[at]);
+      if (keeps_rolling_torque) all.rolling_torque.push_back(rolling);
+      const bool zero = dense.force[at].isZero(0.0) && dense.torque[at].isZero(0.0) &&
+                        dense.tangential_spring[at].isZero(0.0) && rolling.isZero(0.0);
+      all.live.push_back(zero ? 0 : 1);
+    }
+  return all;
+}
+
 }  // namespace regolith

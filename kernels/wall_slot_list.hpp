@@ -58,4 +58,20 @@ struct WallSlotInput {
 void build_wall_slot_list(const Executor& exec, std::span<const Wall> walls, const WallSlotInput& in,
                           const WallSlotList& previous, WallSlotList& fresh);
 
+/// The dense tables of a state or checkpoint: one entry per (wall, element),
+/// wall-major (entry w * elements + e), zero where the element has no slot.
+/// rolling_torque is empty where the model keeps none.
+struct DenseWallTables {
+  std::vector<Vec3> force, torque, tangential_spring, rolling_torque;
+};
+
+/// The slots written out as dense tables for `walls` walls and `elements` elements.
+DenseWallTables dense_wall_tables(const WallSlotList& slots, std::size_t walls, std::size_t elements);
+
+/// Every (element, wall) of dense tables as a slot, live unless all its entries
+/// are zero: the `previous` a rebuild of the slots from a state starts from.
+/// A rolling_torque table of another size (none given) reads as zeros.
+WallSlotList wall_slots_of_dense(const DenseWallTables& dense, std::size_t walls, std::size_t elements,
+                                 bool keeps_rolling_torque);
+
 }  // namespace regolith
