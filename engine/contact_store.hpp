@@ -61,19 +61,4 @@ struct ContactStore {
   }
 };
 
-/// Gives `to` the buffers of `from` that a rebuild writes afresh and that the
-/// history merge does not read (everything but rows, second ids, image keys and
-/// histories), taking `to`'s in exchange. Called on the previous list before a
-/// rebuild into the spare one, it keeps one copy of those buffers instead of two;
-/// `from` is then fit only to be merged from.
-inline void hand_over_rebuilt_buffers(ContactStore& from, ContactStore& to) {
-  from.first.swap(to.first);
-  from.image_shift.swap(to.image_shift);
-  from.column_start.swap(to.column_start);
-  from.column_pairs.swap(to.column_pairs);
-  from.force_on_first.swap(to.force_on_first);
-  from.torque_on_first.swap(to.torque_on_first);
-  from.torque_on_second.swap(to.torque_on_second);
-}
-
 }  // namespace regolith

@@ -29,7 +29,7 @@ MemoryUse Simulation::memory_use() const {
                             c.torque, c.fixed, c.shape, c.first_element, c.element_count, c.image, clump_margin_);
   m.walls = wall_slot_bytes(wall_slots_) + wall_slot_bytes(spare_wall_slots_) + reserved_bytes(wall_active_);
   m.contacts = contact_bytes(contacts_);
-  m.spare_contacts = contact_bytes(spare_contacts_);
+  m.spare_contacts = contact_bytes(previous_history_);
   m.grid = grid_.reserved();
   return m;
 }

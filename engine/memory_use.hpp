@@ -14,7 +14,7 @@ struct MemoryUse {
   std::size_t clumps = 0;          // clump store (a lone sphere is a clump too)
   std::size_t walls = 0;           // per element and wall: force, torque, history, flags
   std::size_t contacts = 0;        // the current candidate-pair list
-  std::size_t spare_contacts = 0;  // the previous list, kept for the history merge
+  std::size_t spare_contacts = 0;  // the pairs of the previous list with history, for the merge
   std::size_t grid = 0;            // cell grid and its cell-sorted copies
 
   std::size_t total() const { return elements + clumps + walls + contacts + spare_contacts + grid; }

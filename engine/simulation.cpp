@@ -175,7 +175,7 @@ void Simulation::initialize() {
   elements_.shrink_to_fit();
   clumps_.shrink_to_fit();
   wall_slots_ = spare_wall_slots_ = WallSlotList{};
-  for (bool* keeps : {&contacts_.keeps_rolling_torque, &spare_contacts_.keeps_rolling_torque,
+  for (bool* keeps : {&contacts_.keeps_rolling_torque, &previous_history_.keeps_rolling_torque,
                       &wall_slots_.keeps_rolling_torque, &spare_wall_slots_.keeps_rolling_torque})
     *keeps = model_->keeps_rolling_torque;
   wall_active_.assign(walls_.size(), 1);
@@ -264,9 +264,10 @@ void Simulation::rebuild_contacts() {
   }
   set_clump_margins();
   const NeighborInput in{elements_.position, reach_radius_, elements_.owner, clumps_.image};
-  hand_over_rebuilt_buffers(contacts_, spare_contacts_);
-  build_contact_list(exec_, in, box_, 0.0, grid_, contacts_, spare_contacts_);
-  std::swap(contacts_, spare_contacts_);
+  // The list is rebuilt in place, its history merged from a copy of the pairs
+  // that carry one.
+  keep_pairs_with_history(exec_, contacts_, previous_history_);
+  build_contact_list(exec_, in, box_, 0.0, grid_, previous_history_, contacts_);
   position_at_rebuild_ = elements_.position;
   build_wall_slots();
   ++rebuilds_;

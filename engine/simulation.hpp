@@ -160,9 +160,9 @@ class Simulation {
   PeriodicBox box_;
 
   ContactStore contacts_;
-  // The previous list: the next build target, holding between rebuilds only
-  // what the history merge reads (hand_over_rebuilt_buffers).
-  ContactStore spare_contacts_;
+  // The pairs of the last list that carried history, as the next rebuild's
+  // merge reads them (keep_pairs_with_history).
+  ContactStore previous_history_;
   CellGrid grid_;
   std::vector<Vec3> position_at_rebuild_;
   std::vector<double> clump_margin_;  // m, per clump: its share of the list's cut-off beyond touching

@@ -124,6 +124,48 @@ void bin_elements(const NeighborInput& in, const PeriodicBox& box, double min_ce
   }
 }
 
+void keep_pairs_with_history(const Executor& exec, const ContactStore& list, ContactStore& history) {
+  const std::size_t n = list.row_start.empty() ? 0 : list.row_start.size() - 1;
+  const bool rolling = list.keeps_rolling_torque && list.rolling_torque.size() == list.size();
+  const auto carries = [&](std::size_t p) {
+    return !list.tangential_spring[p].isZero(0.0) || (rolling && !list.rolling_torque[p].isZero(0.0));
+  };
+  // Rows in chunks: each chunk's kept pairs counted, then copied to their
+  // place, both in parallel.
+  constexpr std::size_t kChunk = 4096;
+  const std::size_t chunks = (n + kChunk - 1) / kChunk;
+  std::vector<ContactId> chunk_start(chunks + 1, 0);
+  exec.for_each(chunks, 1, [&](std::size_t c) {
+    ContactId kept = 0;
+    for (ContactId p = list.row_start[c * kChunk]; p < list.row_start[std::min(n, (c + 1) * kChunk)]; ++p)
+      kept += carries(p) ? 1 : 0;
+    chunk_start[c + 1] = kept;
+  });
+  std::partial_sum(chunk_start.begin(), chunk_start.end(), chunk_start.begin());
+  const std::size_t kept = chunk_start[chunks];
+  history.keeps_rolling_torque = rolling;
+  history.row_start.resize(n + 1);
+  size_for_overwrite(history.second, kept);
+  size_for_overwrite(history.image_key, kept);
+  size_for_overwrite(history.tangential_spring, kept);
+  size_for_overwrite(history.rolling_torque, rolling ? kept : 0);
+  exec.for_each(chunks, 1, [&](std::size_t c) {
+    ContactId k = chunk_start[c];
+    for (std::size_t i = c * kChunk; i < std::min(n, (c + 1) * kChunk); ++i) {
+      history.row_start[i] = k;
+      for (ContactId p = list.row_start[i]; p < list.row_start[i + 1]; ++p) {
+        if (!carries(p)) continue;
+        history.second[k] = list.second[p];
+        history.image_key[k] = list.image_key[p];
+        history.tangential_spring[k] = list.tangential_spring[p];
+        if (rolling) history.rolling_torque[k] = list.rolling_torque[p];
+        ++k;
+      }
+    }
+  });
+  history.row_start[n] = static_cast<ContactId>(kept);
+}
+
 void build_contact_list(const Executor& exec, const NeighborInput& in, const PeriodicBox& box, double skin,
                         CellGrid& grid, const ContactStore& previous, ContactStore& fresh) {
   const std::size_t n = in.position.size();

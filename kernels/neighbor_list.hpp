@@ -63,6 +63,14 @@ struct CellGrid : CellBins {
 /// Bins elements into cells no smaller than min_cell_size.
 void bin_elements(const NeighborInput& in, const PeriodicBox& box, double min_cell_size, CellBins& grid);
 
+/// The pairs of `list` that carry history (a tangential spring or a rolling
+/// torque other than zero) copied into `history`, as much of a list as
+/// build_contact_list reads of its `previous`: rows, second ids, image keys and
+/// histories. A pair left out would merge to zeros anyway, so a list built from
+/// `history` gets the same history as one built from `list`; `history` takes a
+/// fraction of the memory a second whole list would.
+void keep_pairs_with_history(const Executor& exec, const ContactStore& list, ContactStore& history);
+
 /// Builds `fresh` from the current positions: all pairs with a gap below `skin`,
 /// history copied from `previous` where (first, second, image_key) matches. Of
 /// `previous` only the rows, second ids, image keys and histories are read.

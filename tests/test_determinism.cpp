@@ -158,9 +158,10 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
               static_cast<unsigned long long>(one.rebuilds));
 }
 
-// Between rebuilds the previous list keeps only what the history merge reads:
-// per pair a second id, an image key and a history (64 bytes), against at least
-// 160 in the current list; growth slack is bounded.
+// Between rebuilds the previous list keeps only what the history merge reads,
+// and only for the pairs that carry history: per pair a second id, an image key
+// and a tangential spring (40 bytes), against at least 160 in the current list;
+// growth slack is bounded. Here most candidate pairs are apart at any rebuild.
 TEST(Memory, PreviousListHoldsOnlyTheMergeKeys) {
   const Snapshot s = run(1, 1000);
   ASSERT_GT(s.rebuilds, 1u);
@@ -169,7 +170,7 @@ TEST(Memory, PreviousListHoldsOnlyTheMergeKeys) {
   // The linear law keeps no rolling torque: the history is the tangential
   // spring alone, in both lists.
   const double merge_bytes = sizeof(ElementId) + sizeof(Image) + sizeof(Vec3);
-  EXPECT_LE(static_cast<double>(s.memory.spare_contacts), 1.25 * merge_bytes * pairs + rows);
+  EXPECT_LE(static_cast<double>(s.memory.spare_contacts), 0.5 * merge_bytes * pairs + rows);
   // ids 8, image shift 4 and key 12, spring 24, outputs 72, transposed index 4.
   const double list_bytes =
       2 * sizeof(ElementId) + sizeof(ImageShift) + sizeof(Image) + sizeof(Vec3) + 3 * sizeof(Vec3) + sizeof(ContactId);

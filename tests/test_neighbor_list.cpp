@@ -224,6 +224,49 @@ TEST(NeighborList, HistoryFollowsKeysAcrossRebuildAndWrap) {
   EXPECT_EQ(second.size(), brute_force(c).size());
 }
 
+// The rebuild merges history from a copy of only the pairs that carry one
+// (keep_pairs_with_history); it must give the same list and the same history
+// as a merge from the whole previous list, at 1 and 2 threads.
+TEST(NeighborList, HistoryFromThePairsWithHistoryEqualsHistoryFromTheWholeList) {
+  Cloud c = make_cloud(5000, 13);  // two chunks of rows
+  CellGrid grid;
+  ContactStore empty, first;
+  build_contact_list(Executor(1), c.input(), c.box, c.skin, grid, empty, first);
+  // Every third pair carries a spring; the others are apart (zero).
+  std::size_t with_history = 0;
+  for (std::size_t p = 0; p < first.size(); ++p)
+    if (p % 3 == 0) {
+      first.tangential_spring[p] = Vec3(static_cast<double>(p) + 1.0, -2.0, 0.5);
+      ++with_history;
+    }
+  std::mt19937 gen(8);
+  for (Vec3& x : c.position)
+    x += Vec3(uniform(gen, -1.0, 1.0), uniform(gen, -1.0, 1.0), uniform(gen, -1.0, 1.0)) * 0.2 * c.skin;
+  for (int threads : {1, 2}) {
+    const Executor exec(threads);
+    ContactStore history, from_whole, from_history;
+    keep_pairs_with_history(exec, first, history);
+    EXPECT_EQ(history.second.size(), with_history);
+    EXPECT_EQ(history.row_start.size(), first.row_start.size());
+    for (std::size_t p = 0, k = 0; p < first.size(); ++p)
+      if (p % 3 == 0) {
+        ASSERT_EQ(history.tangential_spring[k], first.tangential_spring[p]);
+        ASSERT_EQ(history.second[k], first.second[p]);
+        ++k;
+      }
+    build_contact_list(exec, c.input(), c.box, c.skin, grid, first, from_whole);
+    build_contact_list(exec, c.input(), c.box, c.skin, grid, history, from_history);
+    ASSERT_EQ(from_whole.size(), from_history.size());
+    EXPECT_EQ(from_whole.second, from_history.second);
+    std::size_t carried = 0;
+    for (std::size_t p = 0; p < from_whole.size(); ++p) {
+      ASSERT_EQ(from_whole.tangential_spring[p], from_history.tangential_spring[p]) << "pair " << p;
+      carried += from_whole.tangential_spring[p].isZero(0.0) ? 0 : 1;
+    }
+    EXPECT_GT(carried, with_history / 2);
+  }
+}
+
 void expect_same_list_for_one_and_two_threads(const Cloud& c) {
   CellGrid g1, g2;
   ContactStore empty, one, two;
