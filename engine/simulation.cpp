@@ -354,7 +354,8 @@ void Simulation::step(std::size_t count) {
   require(initialized_, "step: call initialize() first");
   const double dt = params_.time_step;
   const Vec3 gravity = params_.gravity;
-  // A clock read per part costs some 20 ns against a step of 1e-4 to 1e-2 s.
+  // Four clock reads a step (five with a rebuild), about 30 ns each (docs/benchmarks.md, ninth round),
+  // against about 1 ms for a step of case C.
   using Clock = std::chrono::steady_clock;
   Clock::time_point last = Clock::now();
   const auto lap = [&last](double& part) {

@@ -232,7 +232,7 @@ TEST(NeighborList, HistoryFromThePairsWithHistoryEqualsHistoryFromTheWholeList) 
   CellGrid grid;
   ContactStore empty, first;
   build_contact_list(Executor(1), c.input(), c.box, c.skin, grid, empty, first);
-  // Every third pair carries a spring; the others are apart (zero).
+  // Every third pair carries a spring; the others none.
   std::size_t with_history = 0;
   for (std::size_t p = 0; p < first.size(); ++p)
     if (p % 3 == 0) {

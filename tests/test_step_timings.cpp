@@ -15,8 +15,8 @@ TEST(StepTimings, PartsAddUpToTheStepsWallTime) {
   Simulation& sim = q.sim;
   const double r = 5.0e-5;
   const TemplateId shape = sim.add_template(four_sphere_clump(r));
-  // Two pairs of clumps flying apart: the first rebuilds come within a few
-  // hundred steps.
+  // Four clumps in a row, neighbours moving at 5 m/s in opposite directions:
+  // the first rebuilds come within a few hundred steps.
   for (int k = 0; k < 4; ++k)
     sim.add_clump(shape, at(Vec3(k * 8.0 * r, 0.0, 0.0), Vec3((k % 2 ? 1.0 : -1.0) * 5.0, 0.0, 0.0)));
   sim.initialize();
