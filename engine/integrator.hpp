@@ -12,6 +12,7 @@
 #include "engine/parallel.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <span>
 
@@ -28,6 +29,21 @@ inline Quat cayley_step(const Quat& orientation, const Vec3& body_omega, double 
   // normalised, no trigonometry needed.
   const Vec3 v = 0.5 * dt * body_omega;
   return (orientation * Quat(1.0, v.x(), v.y(), v.z())).normalized();
+}
+
+/// The same rotation for a world-frame angular velocity, applied from the left:
+/// q (1, R^T w dt / 2) = (1, w dt / 2) q for a unit q, so an isotropic body's
+/// step needs no rotation of w into its frame. Written out in scalars: Eigen's
+/// product and normalisation pass the quaternion through the stack in pieces,
+/// and the loads that follow wait on those stores.
+inline Quat cayley_step_world(const Quat& q, const Vec3& omega, double dt) {
+  const double hx = 0.5 * dt * omega.x(), hy = 0.5 * dt * omega.y(), hz = 0.5 * dt * omega.z();
+  const double w = q.w() - (hx * q.x() + hy * q.y() + hz * q.z());
+  const double x = q.x() + hx * q.w() + (hy * q.z() - hz * q.y());
+  const double y = q.y() + hy * q.w() + (hz * q.x() - hx * q.z());
+  const double z = q.z() + hz * q.w() + (hx * q.y() - hy * q.x());
+  const double scale = 1.0 / std::sqrt(w * w + x * x + y * y + z * z);
+  return Quat(w * scale, x * scale, y * scale, z * scale);
 }
 
 /// Torque-free rotation over dt: updates q and the body-frame angular momentum.
@@ -82,8 +98,7 @@ inline void drift_clump(ClumpStore& clumps, std::size_t c, double dt) {
   clumps.position[c] += clumps.velocity[c] * dt;
   const Vec3& inertia = clumps.inertia[c];
   if (isotropic(inertia)) {  // free rotation at constant angular velocity
-    const Vec3 body_omega = clumps.orientation[c].conjugate() * clumps.angular_velocity[c];
-    clumps.orientation[c] = cayley_step(clumps.orientation[c], body_omega, dt);
+    clumps.orientation[c] = cayley_step_world(clumps.orientation[c], clumps.angular_velocity[c], dt);
     return;
   }
   drift_rotation(clumps, c, clumps.orientation[c].toRotationMatrix(), dt);

@@ -31,7 +31,7 @@ namespace regolith {
 /// Raised whenever a change to the engine alters the bits of a run from the same
 /// inputs (a different rebuild schedule, a different order of sums); caches of
 /// results key on it, so that they never mix runs of two revisions.
-inline constexpr int kResultsRevision = 4;
+inline constexpr int kResultsRevision = 5;
 
 struct ListStaleness;
 
