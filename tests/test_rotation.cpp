@@ -200,3 +200,27 @@ TEST(Rotation, ClumpsRotatedSideBySideMatchOneAtATimeBitwise) {
 
 }  // namespace
 }  // namespace regolith::test
+
+namespace regolith::test {
+namespace {
+
+// A sphere's Cayley step applied from the left to its world-frame angular
+// velocity is the body-frame step of the same rotation: q (1, R^T w h) = (1, w h) q.
+TEST(Rotation, WorldFrameCayleyStepIsTheBodyFrameStep) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int k = 0; k < 1000; ++k) {
+    const Quat q = Quat(u(rng), u(rng), u(rng), u(rng)).normalized();
+    const Vec3 omega = 3000.0 * Vec3(u(rng), u(rng), u(rng));  // rad/s, |w| dt up to 5e-3
+    const Quat world = cayley_step_world(q, omega, kDt);
+    const Quat body = cayley_step(q, q.conjugate() * omega, kDt);
+    EXPECT_NEAR(world.norm(), 1.0, 1e-15) << "case " << k;
+    EXPECT_LT((world.coeffs() - body.coeffs()).norm(), 4e-15) << "case " << k;
+    // And it turns by 2 atan(|w| dt / 2) about w.
+    const double angle = q.angularDistance(world);
+    EXPECT_NEAR(angle, 2.0 * std::atan(0.5 * omega.norm() * kDt), 1e-12) << "case " << k;
+  }
+}
+
+}  // namespace
+}  // namespace regolith::test
