@@ -87,9 +87,12 @@ int run(const Options& o) {
   const Column col = make_column(s);
   Simulation& sim = *col.sim;
   const std::uint64_t rebuilds0 = sim.rebuilds();
+  const StepTimings timings0 = sim.step_timings();
   const auto t0 = std::chrono::steady_clock::now();
   sim.step(steps);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // Where the run's time went, by part of the step (engine/step_timings.hpp).
+  const StepTimings parts = sim.step_timings() - timings0;
   const double element_steps = static_cast<double>(sim.elements().size()) * static_cast<double>(steps);
   const MemoryUse memory = sim.memory_use();
   std::printf(
@@ -97,12 +100,13 @@ int run(const Options& o) {
       "\"steps\": %zu, \"wall_s\": %.6g, \"element_steps_per_s\": %.6g, \"contacts_per_element\": %.4f, "
       "\"candidate_pairs\": %zu, \"rebuilds\": %llu, \"kinetic_energy\": %.6g, \"state_hash\": \"%016llx\", "
       "\"memory_bytes\": {\"elements\": %zu, \"clumps\": %zu, \"walls\": %zu, \"contacts\": %zu, "
-      "\"spare_contacts\": %zu, \"grid\": %zu, \"total\": %zu}}\n",
+      "\"spare_contacts\": %zu, \"grid\": %zu, \"total\": %zu}, \"step_time_s\": {\"integrate\": %.6g, "
+      "\"rebuild\": %.6g, \"pairs\": %.6g, \"finish\": %.6g}}\n",
       get(o, "kind", "spheres").c_str(), get(o, "phase", "settled").c_str(), sim.elements().size(), s.threads, steps,
       wall, element_steps / wall, contacts_per_element(sim), sim.contacts().size(),
       static_cast<unsigned long long>(sim.rebuilds() - rebuilds0), sim.kinetic_energy(),
       static_cast<unsigned long long>(state_hash(sim)), memory.elements, memory.clumps, memory.walls, memory.contacts,
-      memory.spare_contacts, memory.grid, memory.total());
+      memory.spare_contacts, memory.grid, memory.total(), parts.integrate, parts.rebuild, parts.pairs, parts.finish);
   return 0;
 }
 
