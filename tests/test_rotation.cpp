@@ -198,12 +198,6 @@ TEST(Rotation, ClumpsRotatedSideBySideMatchOneAtATimeBitwise) {
   }
 }
 
-}  // namespace
-}  // namespace regolith::test
-
-namespace regolith::test {
-namespace {
-
 // A sphere's Cayley step applied from the left to its world-frame angular
 // velocity is the body-frame step of the same rotation: q (1, R^T w h) = (1, w h) q.
 TEST(Rotation, WorldFrameCayleyStepIsTheBodyFrameStep) {
