@@ -173,4 +173,66 @@ std::size_t write_liggghts_data(const Column& column, const std::filesystem::pat
   return el.size();
 }
 
+std::size_t write_lammps_data(const Column& column, const std::filesystem::path& file,
+                              const std::filesystem::path& rigid_file) {
+  const Simulation& sim = *column.sim;
+  const ElementStore& el = sim.elements();
+  const ClumpStore& cl = sim.clumps();
+  const double depth = column.depth;
+  auto wrap = [depth](double y) { return static_cast<int>(std::floor(y / depth)); };
+  double zmax = 0.0, rmax = 0.0;
+  for (std::size_t e = 0; e < el.size(); ++e) {
+    zmax = std::max(zmax, el.position[e].z());
+    rmax = std::max(rmax, el.radius[e]);
+  }
+  const bool rigid = cl.size() != el.size();
+  {
+    std::ofstream out(file);
+    out.precision(17);
+    out << "LAMMPS data file: regolith peer case " << (rigid ? "B2, " : "B1, ") << el.size() << " spheres in "
+        << cl.size() << " clumps\n\n"
+        << el.size() << " atoms\n1 atom types\n\n"
+        << -2.0 * rmax << " " << column.width + 2.0 * rmax << " xlo xhi\n"
+        << 0.0 << " " << depth << " ylo yhi\n"
+        << -2.0 * rmax << " " << zmax + 2.0 * rmax << " zlo zhi\n\nAtoms # sphere\n\n";
+    for (ClumpId c = 0; c < cl.size(); ++c) {
+      // The centre of mass in the period, each sphere where the rigid body puts it.
+      Vec3 centre = cl.position[c];
+      centre.y() -= depth * wrap(centre.y());
+      const Mat3 rotation = cl.orientation[c].toRotationMatrix();
+      for (std::uint32_t k = 0; k < cl.element_count[c]; ++k) {
+        const ElementId e = cl.first_element[c] + k;
+        Vec3 x = centre + rotation * el.body_offset[e];
+        const int image = wrap(x.y());
+        x.y() -= depth * image;
+        out << e + 1 << " 1 " << 2.0 * el.radius[e] << " " << kDensity << " " << x.x() << " " << x.y() << " " << x.z()
+            << " 0 " << image << " 0\n";
+      }
+    }
+    out << "\nMolecules\n\n";
+    for (ClumpId c = 0; c < cl.size(); ++c)
+      for (std::uint32_t k = 0; k < cl.element_count[c]; ++k)
+        out << cl.first_element[c] + k + 1 << " " << c + 1 << "\n";
+    if (!out) throw std::runtime_error("cannot write " + file.string());
+  }
+  if (rigid) {
+    std::ofstream out(rigid_file);
+    out.precision(17);
+    out << "# regolith peer case B2: mass, centre of mass, inertia tensor (world frame), velocity, angular "
+           "momentum, image of each clump\n"
+        << cl.size() << "\n";
+    for (ClumpId c = 0; c < cl.size(); ++c) {
+      Vec3 centre = cl.position[c];
+      centre.y() -= depth * wrap(centre.y());
+      const Mat3 rotation = cl.orientation[c].toRotationMatrix();
+      const Mat3 inertia = rotation * cl.inertia[c].asDiagonal() * rotation.transpose();
+      out << c + 1 << " " << cl.mass[c] << " " << centre.x() << " " << centre.y() << " " << centre.z() << " "
+          << inertia(0, 0) << " " << inertia(1, 1) << " " << inertia(2, 2) << " " << inertia(0, 1) << " "
+          << inertia(0, 2) << " " << inertia(1, 2) << " 0 0 0 0 0 0 0 0 0\n";
+    }
+    if (!out) throw std::runtime_error("cannot write " + rigid_file.string());
+  }
+  return el.size();
+}
+
 }  // namespace regolith::bench

@@ -41,6 +41,17 @@ Column make_column(const ColumnSpec& spec, const std::filesystem::path& cache = 
 /// only: id type diameter density x y z); returns the number of atoms.
 std::size_t write_liggghts_data(const Column& column, const std::filesystem::path& file);
 
+/// Writes the column for LAMMPS: an `atom_style sphere` data file with a
+/// Molecules section (read with `fix ID all property/atom mol` and `read_data
+/// FILE fix ID NULL Molecules`), one molecule per clump, and, for clumps of
+/// several spheres, `rigid_file` in `fix rigid/small ... infile` form (each
+/// body's mass, centre of mass and inertia tensor in the world frame, as
+/// regolith has them, so LAMMPS does not recompute them from overlapping
+/// spheres). Atoms are wrapped into the periodic y range with image flags, so
+/// a clump across the period stays whole. Returns the number of atoms.
+std::size_t write_lammps_data(const Column& column, const std::filesystem::path& file,
+                              const std::filesystem::path& rigid_file);
+
 BedKind parse_kind(const std::string& name);
 Phase parse_phase(const std::string& name);
 

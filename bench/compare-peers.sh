@@ -1,20 +1,22 @@
 #!/usr/bin/env bash
-# Side-by-side timing of regolith and LIGGGHTS 3.8 (Debian's `liggghts`,
-# installed here if missing) on issue 7's peer cases (bench/columns.hpp,
-# docs/benchmarks.md), on the same specimens, in one run, alternating engines.
+# Side-by-side timing of regolith and its peers on issue 7's cases
+# (bench/columns.hpp, docs/benchmarks.md), on the same specimens, in one run,
+# alternating engines: LIGGGHTS 3.8 (Debian's `liggghts`) on B1, and LAMMPS
+# (Debian's `lammps`: pair granular on B1, fix rigid/small on B2's clumps).
+# Peers missing here are installed from Debian.
 #
 #   bench/compare-peers.sh [ELEMENTS (default 30000)] [STEPS (default 10000)] [REPEATS (default 3)]
 #
 # Environment: BUILD_DIR (default build/release, built with the release preset;
 # any other directory is built as it is configured), THREADS (default "1 2"),
-# PHASES (default "settled flowing"), B2 (default 1: also time the clump column,
-# regolith only; LIGGGHTS gets no B2 specimen, see docs/benchmarks.md).
+# PHASES (default "settled flowing"), B2 (default 1: also time the clump column),
+# PEERS (default "liggghts lammps").
 #
 # First it checks that the engines agree on the physics: the restitution of a
-# head-on collision of two equal spheres, and the mean contact count of the B1
-# bed after the timed settled run. Then one table: element-steps/s (median of
-# the repeats), contacts per element, and the ratio regolith / LIGGGHTS. Every
-# run is kept, one JSON line each, in bench/results/peers-STAMP.jsonl.
+# head-on collision of two equal spheres, and the mean contact count of each
+# bed after its timed run. Then one table: element-steps/s (median of the
+# repeats), contacts per element, and the ratio regolith / each peer. Every run
+# is kept, one JSON line each, in bench/results/peers-STAMP.jsonl.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 elements="${1:-30000}"
@@ -24,11 +26,16 @@ build="${BUILD_DIR:-build/release}"
 threads_list="${THREADS:-1 2}"
 phases="${PHASES:-settled flowing}"
 with_b2="${B2:-1}"
+peer_list="${PEERS:-liggghts lammps}"
+has_peer() { [[ " $peer_list " == *" $1 "* ]]; }
 
-if ! command -v liggghts >/dev/null; then
-  sudo_cmd=()
-  [ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+sudo_cmd=()
+[ "$(id -u)" -ne 0 ] && sudo_cmd=(sudo)
+if has_peer liggghts && ! command -v liggghts >/dev/null; then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq liggghts
+fi
+if has_peer lammps && ! command -v lmp >/dev/null; then
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq lammps
 fi
 if [ "$build" = build/release ]; then
   cmake --preset release >/dev/null
@@ -38,6 +45,8 @@ else
 fi
 peers="$build/bench/regolith_peers"
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+# One thread per rank for LAMMPS (its OpenMP styles are not used here).
+export OMP_NUM_THREADS=1
 
 mkdir -p bench/results
 stamp="$(date -u +%Y%m%dT%H%M%SZ)-$(git rev-parse --short HEAD 2>/dev/null || echo nogit)"
@@ -114,44 +123,155 @@ print "LIGGGHTS_RESTITUTION \${e}"
 EOF
 }
 
-# Runs LIGGGHTS, prints a JSON line like regolith_peers run does.
-liggghts_run() {  # input ranks kind phase
-  local out
-  if [ "$2" -eq 1 ]; then
-    out="$(liggghts -in "$1" -log none -nocite 2>&1)"
+# --- LAMMPS inputs ------------------------------------------------------------
+# The same law: a Hooke spring, a damping force proportional to the velocity
+# with absolute coefficients (`damping velocity`: cn, and ct = 0.5 cn), the
+# tangential spring and the Coulomb slider of Table 3.
+lammps_law='hooke 10.0 1.0e-5 tangential linear_history 2.5 0.5 0.50952544949907 damping velocity'
+
+lammps_column_input() {  # data width skin steps phase kind rigid-file ghost-cutoff
+  local gate="$2"
+  [ "$5" = flowing ] && gate=NULL
+  cat <<EOF
+atom_style sphere
+atom_modify map array
+boundary m p m
+newton off
+comm_modify vel yes cutoff $8
+units si
+EOF
+  if [ "$6" = clumps10 ]; then
+    cat <<EOF
+fix mol all property/atom mol ghost yes
+read_data $1 fix mol NULL Molecules
+neigh_modify delay 0 exclude molecule/intra all
+EOF
   else
-    out="$(mpirun -np "$2" liggghts -in "$1" -log none -nocite 2>&1)"
+    printf 'read_data %s\nneigh_modify delay 0\n' "$1"
   fi
-  python3 - "$2" "$3" "$4" <<EOF
+  cat <<EOF
+neighbor $3 bin
+pair_style granular
+pair_coeff * * ${lammps_law}
+timestep 1.0e-6
+fix floor all wall/gran granular ${lammps_law} zplane 0.0 NULL
+fix sides all wall/gran granular ${lammps_law} xplane 0.0 ${gate}
+EOF
+  if [ "$6" = clumps10 ]; then
+    # Gravity on each body's centre of mass (no torque); mass, centre and
+    # inertia from regolith, not recomputed from the overlapping spheres.
+    cat <<EOF
+fix gravi all gravity 9.81 vector 0.0 0.0 -1.0 disable
+fix integr all rigid/small molecule infile $7 gravity gravi
+compute energy all ke/rigid integr
+EOF
+  else
+    cat <<EOF
+fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
+fix integr all nve/sphere
+compute energy all ke
+EOF
+  fi
+  cat <<EOF
+compute cpa all contact/atom
+compute cmean all reduce ave c_cpa
+thermo_style custom step atoms c_energy c_cmean
+thermo_modify norm no lost error
+thermo $4
+run $4
+EOF
+}
+
+lammps_restitution_input() {  # the same two spheres as `regolith_peers restitution`
+  cat <<EOF
+atom_style sphere
+atom_modify map array
+boundary m m m
+newton off
+comm_modify vel yes
+units si
+region box block -2e-4 2e-4 -2e-4 2e-4 -2e-4 2e-4 units box
+create_box 1 box
+neighbor 1.0e-5 bin
+pair_style granular
+pair_coeff * * ${lammps_law}
+timestep 1.0e-6
+create_atoms 1 single -4.02e-5 0 0 units box
+create_atoms 1 single 4.02e-5 0 0 units box
+set atom * diameter 8.0e-5 density 2700
+group a id 1
+group b id 2
+velocity a set 0.01 0 0 units box
+velocity b set -0.01 0 0 units box
+fix integr all nve/sphere
+variable e equal (vx[2]-vx[1])/0.02
+run 200
+print "LAMMPS_RESTITUTION \${e}"
+EOF
+}
+
+# Runs a peer (liggghts or lammps), prints a JSON line like regolith_peers run does.
+peer_run() {  # engine input ranks kind phase
+  local out binary=liggghts
+  [ "$1" = lammps ] && binary=lmp
+  if [ "$3" -eq 1 ]; then
+    out="$("$binary" -in "$2" -log none -nocite 2>&1)"
+  else
+    out="$(mpirun -np "$3" "$binary" -in "$2" -log none -nocite 2>&1)"
+  fi
+  python3 - "$1" "$3" "$4" "$5" <<EOF
 import re, sys, json
 out = """$out"""
 m = re.search(r"Loop time of ([0-9.eE+-]+) on (\d+) procs for (\d+) steps with (\d+) atoms", out)
 if not m:
-    sys.exit("LIGGGHTS failed:\n" + out[-3000:])
+    sys.exit(sys.argv[1] + " failed:\n" + out[-3000:])
 loop, procs, steps, atoms = float(m.group(1)), int(m.group(2)), int(m.group(3)), int(m.group(4))
 rows = re.findall(r"^\s*%d\s+%d\s+(\S+)\s+(\S+)\s*$" % (steps, atoms), out, re.M)
-print(json.dumps({"engine": "liggghts", "kind": sys.argv[2], "phase": sys.argv[3], "elements": atoms,
+print(json.dumps({"engine": sys.argv[1], "kind": sys.argv[3], "phase": sys.argv[4], "elements": atoms,
                   "threads": procs, "steps": steps, "wall_s": loop, "element_steps_per_s": atoms * steps / loop,
                   "contacts_per_element": float(rows[-1][1]) if rows else None}))
 EOF
 }
 
+field() { python3 -c "import json,sys; print(json.loads(sys.argv[1])[sys.argv[2]])" "$1" "$2"; }
+
 # --- physics agreement first --------------------------------------------------
 echo "== physics check 1: restitution of two equal spheres (d 0.08 mm) meeting head-on at 0.02 m/s"
 "$peers" restitution | tee -a "$results"
-liggghts_restitution_input >"$work/in.restitution"
-lig_e="$(liggghts -in "$work/in.restitution" -log none -nocite 2>&1 | sed -n 's/^LIGGGHTS_RESTITUTION //p')"
-echo "{\"engine\": \"liggghts\", \"restitution\": ${lig_e}}" | tee -a "$results"
+if has_peer liggghts; then
+  liggghts_restitution_input >"$work/in.restitution"
+  e="$(liggghts -in "$work/in.restitution" -log none -nocite 2>&1 | sed -n 's/^LIGGGHTS_RESTITUTION //p')"
+  echo "{\"engine\": \"liggghts\", \"restitution\": ${e:-null}}" | tee -a "$results"
+fi
+if has_peer lammps; then
+  lammps_restitution_input >"$work/in.restitution-lammps"
+  e="$(lmp -in "$work/in.restitution-lammps" -log none -nocite 2>&1 | sed -n 's/^LAMMPS_RESTITUTION //p')"
+  echo "{\"engine\": \"lammps\", \"restitution\": ${e:-null}}" | tee -a "$results"
+fi
 
 echo "== specimens: B1 ${elements} spheres (settled once, cached in bench-cache/)"
 spec="$("$peers" specimen --kind spheres --elements "$elements" --liggghts "$work/B1.data")"
 echo "$spec"
-width="$(python3 -c "import json,sys; print(json.loads(sys.argv[1])['width'])" "$spec")"
-skin="$(python3 -c "import json,sys; print(json.loads(sys.argv[1])['skin'])" "$spec")"
-if [ "$with_b2" = 1 ]; then "$peers" specimen --kind clumps10 --elements "$elements"; fi
+width="$(field "$spec" width)"
+skin="$(field "$spec" skin)"
+# LAMMPS reads B1's LIGGGHTS data file as it is: atom_style sphere has the same columns.
 for phase in $phases; do
   liggghts_column_input "$work/B1.data" "$width" "$skin" "$steps" "$phase" >"$work/in.B1-$phase"
+  lammps_column_input "$work/B1.data" "$width" "$skin" "$steps" "$phase" spheres - \
+    "$(python3 -c "print(4 * $skin)")" >"$work/in.lammps-B1-$phase"
 done
+if [ "$with_b2" = 1 ]; then
+  echo "== specimens: B2 ${elements} elements in ten-sphere clumps"
+  spec2="$("$peers" specimen --kind clumps10 --elements "$elements" --lammps "$work/B2.data" --rigid "$work/B2.rigid")"
+  echo "$spec2"
+  # Ghost atoms must reach across a whole body and the pair cutoff beyond it.
+  cutoff2="$(python3 -c "import json,sys; s=json.loads(sys.argv[1]); print(4 * s['bounding_radius'] + 2 * s['skin'])" \
+    "$spec2")"
+  for phase in $phases; do
+    lammps_column_input "$work/B2.data" "$(field "$spec2" width)" "$(field "$spec2" skin)" "$steps" "$phase" \
+      clumps10 "$work/B2.rigid" "$cutoff2" >"$work/in.lammps-B2-$phase"
+  done
+fi
 
 # --- timing, alternating engines ------------------------------------------------
 echo "== timing: ${steps} steps, ${repeats} repeats, threads/ranks: ${threads_list}; load average $(cut -d' ' -f1-3 /proc/loadavg)"
@@ -160,11 +280,17 @@ for rep in $(seq "$repeats"); do
     for phase in $phases; do
       "$peers" run --kind spheres --elements "$elements" --phase "$phase" --steps "$steps" --threads "$threads" |
         tee -a "$results"
-      liggghts_run "$work/in.B1-$phase" "$threads" spheres "$phase" | tee -a "$results"
+      if has_peer liggghts; then peer_run liggghts "$work/in.B1-$phase" "$threads" spheres "$phase" | tee -a "$results"; fi
+      if has_peer lammps; then peer_run lammps "$work/in.lammps-B1-$phase" "$threads" spheres "$phase" | tee -a "$results"; fi
     done
     if [ "$with_b2" = 1 ]; then
-      "$peers" run --kind clumps10 --elements "$elements" --phase settled --steps "$steps" --threads "$threads" |
-        tee -a "$results"
+      for phase in $phases; do
+        "$peers" run --kind clumps10 --elements "$elements" --phase "$phase" --steps "$steps" --threads "$threads" |
+          tee -a "$results"
+        if has_peer lammps; then
+          peer_run lammps "$work/in.lammps-B2-$phase" "$threads" clumps10 "$phase" | tee -a "$results"
+        fi
+      done
     fi
   done
 done

@@ -2,7 +2,7 @@
 // bench/columns.hpp), timed the way the LIGGGHTS side is (the stepping loop
 // only, not the set-up), with one JSON line per command on stdout.
 //
-//   regolith_peers specimen --kind spheres --elements 30000 [--liggghts FILE]
+//   regolith_peers specimen --kind spheres --elements 30000 [--liggghts FILE] [--lammps FILE [--rigid FILE]]
 //   regolith_peers run --kind spheres --elements 30000 --phase settled --steps 10000 --threads 1
 //   regolith_peers restitution [--speed 0.01]
 #include "bench/columns.hpp"
@@ -71,13 +71,18 @@ int specimen(const Options& o) {
   const Column col = make_column(s);
   const std::string data = get(o, "liggghts", "");
   if (!data.empty()) write_liggghts_data(col, data);
+  const std::string lammps = get(o, "lammps", "");
+  if (!lammps.empty()) write_lammps_data(col, lammps, get(o, "rigid", lammps + ".rigid"));
   double zmax = 0.0;
   for (const Vec3& x : col.sim->elements().position) zmax = std::max(zmax, x.z());
+  // The largest clump's extent, which LAMMPS's rigid bodies need in the ghost cutoff.
+  double bounding = 0.0;
+  for (const ClumpTemplate& t : col.sim->templates()) bounding = std::max(bounding, t.bounding_radius());
   std::printf(
       "{\"kind\": \"%s\", \"elements\": %zu, \"clumps\": %zu, \"width\": %.17g, \"depth\": %.17g, \"height\": %.6g, "
-      "\"contacts_per_element\": %.4f, \"skin\": %.6g}\n",
+      "\"contacts_per_element\": %.4f, \"skin\": %.6g, \"bounding_radius\": %.6g}\n",
       get(o, "kind", "spheres").c_str(), col.sim->elements().size(), col.sim->clumps().size(), col.width, col.depth,
-      zmax, contacts_per_element(*col.sim), col.sim->skin());
+      zmax, contacts_per_element(*col.sim), col.sim->skin(), bounding);
   return 0;
 }
 
