@@ -110,9 +110,17 @@ inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, cons
                                    std::span<const Vec3> reference) {
   double moved = 0.0;
   const ElementId first = clumps.first_element[c];
-  for (ElementId e = first; e < first + clumps.element_count[c]; ++e) {
-    elements.position[e] = clumps.position[c] + r * elements.body_offset[e];
-    moved = std::max(moved, (elements.position[e] - reference[e]).squaredNorm());
+  const ElementId last = first + clumps.element_count[c];
+  const Vec3 centre = clumps.position[c];
+  // Raw pointers and the new position kept in registers: through the vectors,
+  // the compiler reloads the array and the position just stored at every
+  // element, for fear the stores alias them.
+  Vec3* const position = elements.position.data();
+  const Vec3* const offset = elements.body_offset.data();
+  for (ElementId e = first; e < last; ++e) {
+    const Vec3 x = centre + r * offset[e];
+    position[e] = x;
+    moved = std::max(moved, (x - reference[e]).squaredNorm());
   }
   return moved;
 }

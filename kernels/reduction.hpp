@@ -114,7 +114,9 @@ void reduce_to_clumps_fused(const Executor& exec, const ContactStore& contacts, 
                             const ClumpRanges& ranges, std::span<Vec3> element_force, std::span<Vec3> element_torque,
                             std::span<Vec3> clump_force, std::span<Vec3> clump_torque, After&& after,
                             ElementWalls&& element_walls = nullptr) {
-  exec.for_range(clump_force.size(), 1024, [&](std::size_t begin, std::size_t end) {
+  // Sub-ranges of 256 clumps: a case of a few thousand clumps gives each thread
+  // several, so one slow sub-range does not leave the other thread waiting.
+  exec.for_range(clump_force.size(), 256, [&](std::size_t begin, std::size_t end) {
     // Elements are summed in blocks of consecutive ids, across clumps (spheres
     // are clumps of one), each block holding the elements up to the range's last.
     const ElementId range_end = ranges.first_element[end - 1] + ranges.element_count[end - 1];
