@@ -44,6 +44,10 @@ struct ContactStore {
   /// Pairs whose second element is e: column_pairs[column_start[e] .. column_start[e+1]).
   std::vector<ContactId> column_start;
   std::vector<ContactId> column_pairs;
+  /// The element whose column holds entry q, second[column_pairs[q]]: the
+  /// column sums read it in order instead of waiting on a scattered read of
+  /// `second` to learn where each pair's force goes.
+  std::vector<ElementId> column_element;
 
   /// Outputs of the pair pass, one slot per pair: the force on `first` (second
   /// gets minus it) and each element's torque about its own centre.
@@ -52,6 +56,11 @@ struct ContactStore {
   std::vector<Vec3> torque_on_second;
 
   std::size_t size() const { return first.size(); }
+
+  /// column_start, column_pairs and column_element from `second`: each
+  /// element's column lists its pairs in ascending order, the fixed order of
+  /// the per-element sums.
+  void index_columns();
 
   /// Added to the stored position of `second`: the value PeriodicBox::offset
   /// gives for the same shift, bit for bit.

@@ -3,6 +3,7 @@
 // same whichever slots the run happened to hold.
 #include "engine/simulation.hpp"
 
+#include <algorithm>
 #include <string>
 #include <utility>
 
@@ -78,6 +79,12 @@ void Simulation::restore_dynamic_state(DynamicState s) {
   clump_margin_ = std::move(s.clump_margin);
   reach_radius_.clear();  // only the rebuild reads it
   contacts_ = std::move(s.contacts);
+  const bool pairs_fit = contacts_.first.size() == contacts_.size() && contacts_.second.size() == contacts_.size() &&
+                         std::all_of(contacts_.second.begin(), contacts_.second.end(),
+                                     [ne](ElementId j) { return j < ne; });
+  if (!pairs_fit) throw SetupError("restore_dynamic_state: the contact list names elements this system does not have");
+  // The column index is derived from the pairs (a checkpoint need not carry all of it).
+  contacts_.index_columns();
   // A state may carry a rolling-torque column its model does not keep (a
   // checkpoint holds whole histories), or lack one it keeps (zero then).
   const bool keeps = model_->keeps_rolling_torque;

@@ -236,14 +236,23 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
     }
   });
 
-  // Transposed index by second element, pairs in ascending order: fixed order
-  // for the per-element reduction.
-  fresh.column_start.assign(n + 1, 0);
-  for (std::size_t p = 0; p < pairs; ++p) ++fresh.column_start[fresh.second[p] + 1];
-  std::partial_sum(fresh.column_start.begin(), fresh.column_start.end(), fresh.column_start.begin());
-  size_for_overwrite(fresh.column_pairs, pairs);
-  std::vector<ContactId> fill(fresh.column_start.begin(), fresh.column_start.end() - 1);
-  for (std::size_t p = 0; p < pairs; ++p) fresh.column_pairs[fill[fresh.second[p]]++] = static_cast<ContactId>(p);
+  fresh.index_columns();
+}
+
+void ContactStore::index_columns() {
+  const std::size_t n = row_start.empty() ? 0 : row_start.size() - 1;
+  const std::size_t pairs = size();
+  column_start.assign(n + 1, 0);
+  for (std::size_t p = 0; p < pairs; ++p) ++column_start[second[p] + 1];
+  std::partial_sum(column_start.begin(), column_start.end(), column_start.begin());
+  size_for_overwrite(column_pairs, pairs);
+  size_for_overwrite(column_element, pairs);
+  std::vector<ContactId> fill(column_start.begin(), column_start.end() - 1);
+  for (std::size_t p = 0; p < pairs; ++p) {
+    const ContactId q = fill[second[p]]++;
+    column_pairs[q] = static_cast<ContactId>(p);
+    column_element[q] = second[p];
+  }
 }
 
 }  // namespace regolith

@@ -85,7 +85,7 @@ inline void sum_block_pairs(const ContactStore& contacts, ElementId block, std::
   const ContactId column_end = contacts.column_start[block + size];
   for (ContactId q = contacts.column_start[block]; q < column_end; ++q) {
     const ContactId p = contacts.column_pairs[q];
-    const std::uint32_t k = contacts.second[p] - block;
+    const std::uint32_t k = contacts.column_element[q] - block;
     f[k] -= contacts.force_on_first[p];
     t[k] += contacts.torque_on_second[p];
   }

@@ -73,8 +73,12 @@ Specimen make_specimen(const std::vector<std::uint32_t>& sizes, std::uint64_t se
   for (ElementId j : c.second) ++c.column_start[j + 1];
   for (std::size_t e = 0; e < n; ++e) c.column_start[e + 1] += c.column_start[e];
   c.column_pairs.resize(c.second.size());
+  c.column_element.resize(c.second.size());
   std::vector<ContactId> fill(c.column_start.begin(), c.column_start.end() - 1);
-  for (ContactId p = 0; p < c.second.size(); ++p) c.column_pairs[fill[c.second[p]]++] = p;
+  for (ContactId p = 0; p < c.second.size(); ++p) {
+    c.column_element[fill[c.second[p]]] = c.second[p];
+    c.column_pairs[fill[c.second[p]]++] = p;
+  }
   // Slots for a random subset of the two walls, in wall order, as the slot list keeps them.
   s.wall_start.push_back(0);
   for (std::size_t e = 0; e < n; ++e) {
