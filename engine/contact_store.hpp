@@ -64,8 +64,8 @@ struct ContactStore {
 
   /// Added to the stored position of `second`: the value PeriodicBox::offset
   /// gives for the same shift, bit for bit.
-  Vec3 image_offset(std::size_t p) const {
-    const ImageShift& s = image_shift[p];
+  Vec3 image_offset(std::size_t p) const { return offset_of(image_shift[p], period); }
+  static Vec3 offset_of(const ImageShift& s, const Vec3& period) {
     return Vec3(s[0] * period[0], s[1] * period[1], s[2] * period[2]);
   }
 };

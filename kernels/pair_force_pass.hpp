@@ -23,58 +23,67 @@ concept ActsApart = requires {
 /// operations are inlined into the loop (GCC otherwise keeps the model out of line).
 template <class Model>
 [[gnu::flatten]] void pair_force_range(std::size_t begin, std::size_t end, const BodyView& body,
-                                       const typename Model::Params& params, double dt, ContactStore& contacts) {
+                                       const typename Model::Params& model_params, double dt,
+                                       ContactStore& contacts) {
   const Model model{};
+  const typename Model::Params params = model_params;
   constexpr bool kRolling = Model::keeps_rolling_torque;
+  // Everything the loop reads or writes through local spans: Eigen's packet
+  // stores may alias anything to GCC, which otherwise reloads every array's
+  // address from `body` and `contacts` after each store.
+  const BodyView view = body;
   const HistoryColumns history{contacts.tangential_spring, contacts.rolling_torque};
-  {
-    for (std::size_t p = begin; p < end; ++p) {
-      const ElementId i = contacts.first[p];
-      const ElementId j = contacts.second[p];
-      const Vec3 xi = body.element_position[i];
-      const Vec3 xj = body.element_position[j] + contacts.image_offset(p);
-      const Vec3 d = xj - xi;
-      const double ri = body.element_radius[i];
-      const double rj = body.element_radius[j];
-      const double touch = ri + rj;
-      const double dist2 = d.squaredNorm();
-      if (dist2 >= touch * touch) {
-        // Apart: the contact is over and its tangential spring released.
-        history.store<kRolling>(p, ContactHistory{});
-        contacts.force_on_first[p].setZero();
-        if constexpr (ActsApart<Model>) {
-          // A pull along the line of centres has no moment about either centre.
-          // Pairs out of reach (all of them without a neck) cost one square root.
-          const double dist = std::sqrt(dist2);
-          const ContactGeometry g{d / dist, 0.0, ri * rj / touch};
-          if (dist - touch < model.apart_reach(g, params)) {
-            const Vec3 vi = body.point_velocity(i, body.element_arm(i));
-            const Vec3 vj = body.point_velocity(j, body.element_arm(j));
-            contacts.force_on_first[p] = model.apart(dist - touch, g, PairKinematics{vj - vi}, params);
-          }
+  const std::span<const ElementId> first(contacts.first), second(contacts.second);
+  const std::span<const ImageShift> image_shift(contacts.image_shift);
+  const Vec3 period = contacts.period;
+  const std::span<Vec3> force_on_first(contacts.force_on_first), torque_on_first(contacts.torque_on_first),
+      torque_on_second(contacts.torque_on_second);
+  for (std::size_t p = begin; p < end; ++p) {
+    const ElementId i = first[p];
+    const ElementId j = second[p];
+    const Vec3 xi = view.element_position[i];
+    const Vec3 xj = view.element_position[j] + ContactStore::offset_of(image_shift[p], period);
+    const Vec3 d = xj - xi;
+    const double ri = view.element_radius[i];
+    const double rj = view.element_radius[j];
+    const double touch = ri + rj;
+    const double dist2 = d.squaredNorm();
+    if (dist2 >= touch * touch) {
+      // Apart: the contact is over and its tangential spring released.
+      history.store<kRolling>(p, ContactHistory{});
+      force_on_first[p].setZero();
+      if constexpr (ActsApart<Model>) {
+        // A pull along the line of centres has no moment about either centre.
+        // Pairs out of reach (all of them without a neck) cost one square root.
+        const double dist = std::sqrt(dist2);
+        const ContactGeometry g{d / dist, 0.0, ri * rj / touch};
+        if (dist - touch < model.apart_reach(g, params)) {
+          const Vec3 vi = view.point_velocity(i, view.element_arm(i));
+          const Vec3 vj = view.point_velocity(j, view.element_arm(j));
+          force_on_first[p] = model.apart(dist - touch, g, PairKinematics{vj - vi}, params);
         }
-        contacts.torque_on_first[p].setZero();
-        contacts.torque_on_second[p].setZero();
-        continue;
       }
-      const double dist = std::sqrt(dist2);
-      const ContactGeometry g{d * (1.0 / dist), touch - dist, ri * rj / touch};
-      // Contact point halfway through the overlap.
-      const double arm_i = ri - 0.5 * g.overlap;
-      const double arm_j = rj - 0.5 * g.overlap;
-      const Vec3 vi = body.point_velocity(i, body.element_arm(i) + arm_i * g.normal);
-      const Vec3 vj = body.point_velocity(j, body.element_arm(j) - arm_j * g.normal);
-      const Vec3 wi = body.clump_angular_velocity[body.element_owner[i]];
-      const Vec3 wj = body.clump_angular_velocity[body.element_owner[j]];
-      ContactHistory h = history.load<kRolling>(p);
-      const ContactForce f = model(g, PairKinematics{vj - vi, wj - wi}, params, dt, h);
-      history.store<kRolling>(p, h);
-      const Vec3 n_cross_f = g.normal.cross(f.force_on_i);
-      contacts.force_on_first[p] = f.force_on_i;
-      contacts.torque_on_first[p] = arm_i * n_cross_f + f.couple_on_i;
-      // j feels -F at arm -arm_j*n: (-arm_j n) x (-F) = arm_j n x F.
-      contacts.torque_on_second[p] = arm_j * n_cross_f - f.couple_on_i;
+      torque_on_first[p].setZero();
+      torque_on_second[p].setZero();
+      continue;
     }
+    const double dist = std::sqrt(dist2);
+    const ContactGeometry g{d * (1.0 / dist), touch - dist, ri * rj / touch};
+    // Contact point halfway through the overlap.
+    const double arm_i = ri - 0.5 * g.overlap;
+    const double arm_j = rj - 0.5 * g.overlap;
+    const Vec3 vi = view.point_velocity(i, view.element_arm(i) + arm_i * g.normal);
+    const Vec3 vj = view.point_velocity(j, view.element_arm(j) - arm_j * g.normal);
+    const Vec3 wi = view.clump_angular_velocity[view.element_owner[i]];
+    const Vec3 wj = view.clump_angular_velocity[view.element_owner[j]];
+    ContactHistory h = history.load<kRolling>(p);
+    const ContactForce f = model(g, PairKinematics{vj - vi, wj - wi}, params, dt, h);
+    history.store<kRolling>(p, h);
+    const Vec3 n_cross_f = g.normal.cross(f.force_on_i);
+    force_on_first[p] = f.force_on_i;
+    torque_on_first[p] = arm_i * n_cross_f + f.couple_on_i;
+    // j feels -F at arm -arm_j*n: (-arm_j n) x (-F) = arm_j n x F.
+    torque_on_second[p] = arm_j * n_cross_f - f.couple_on_i;
   }
 }
 
