@@ -23,8 +23,7 @@ concept ActsApart = requires {
 /// operations are inlined into the loop (GCC otherwise keeps the model out of line).
 template <class Model>
 [[gnu::flatten]] void pair_force_range(std::size_t begin, std::size_t end, const BodyView& body,
-                                       const typename Model::Params& model_params, double dt,
-                                       ContactStore& contacts) {
+                                       const typename Model::Params& model_params, double dt, ContactStore& contacts) {
   const Model model{};
   const typename Model::Params params = model_params;
   constexpr bool kRolling = Model::keeps_rolling_torque;
