@@ -21,7 +21,11 @@ add_test(NAME bench_smoke
 add_test(NAME bench_peers_smoke COMMAND regolith_peers run --kind spheres --elements 3000 --phase flowing --steps 20
                                         --threads 2)
 add_test(NAME bench_peers_restitution COMMAND regolith_peers restitution)
-set_tests_properties(bench_smoke bench_peers_smoke bench_peers_restitution
+# The LAMMPS files of the clump column (B2) and a check of their consistency.
+add_test(NAME bench_peers_lammps_files
+         COMMAND sh -c "$<TARGET_FILE:regolith_peers> specimen --kind clumps10 --elements 3000 --lammps B2.data \
+                        --rigid B2.rigid && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_data.py B2.data B2.rigid 10")
+set_tests_properties(bench_smoke bench_peers_smoke bench_peers_restitution bench_peers_lammps_files
                      PROPERTIES LABELS bench ENVIRONMENT REGOLITH_BENCH_QUICK=1 TIMEOUT 600
                                 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(bench_peers_smoke PROPERTIES DEPENDS bench_smoke)
