@@ -79,9 +79,9 @@ void Simulation::restore_dynamic_state(DynamicState s) {
   clump_margin_ = std::move(s.clump_margin);
   reach_radius_.clear();  // only the rebuild reads it
   contacts_ = std::move(s.contacts);
-  const bool pairs_fit = contacts_.first.size() == contacts_.size() && contacts_.second.size() == contacts_.size() &&
-                         std::all_of(contacts_.second.begin(), contacts_.second.end(),
-                                     [ne](ElementId j) { return j < ne; });
+  const bool pairs_fit =
+      contacts_.second.size() == contacts_.size() && contacts_.row_start.back() == contacts_.size() &&
+      std::all_of(contacts_.second.begin(), contacts_.second.end(), [ne](ElementId j) { return j < ne; });
   if (!pairs_fit) throw SetupError("restore_dynamic_state: the contact list names elements this system does not have");
   // The column index is derived from the pairs (a checkpoint need not carry all of it).
   contacts_.index_columns();

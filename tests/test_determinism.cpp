@@ -171,9 +171,9 @@ TEST(Memory, PreviousListHoldsOnlyTheMergeKeys) {
   // spring alone, in both lists.
   const double merge_bytes = sizeof(ElementId) + sizeof(Image) + sizeof(Vec3);
   EXPECT_LE(static_cast<double>(s.memory.spare_contacts), 0.5 * merge_bytes * pairs + rows);
-  // ids 8, image shift 4 and key 12, spring 24, outputs 72, transposed index 4.
-  const double list_bytes =
-      2 * sizeof(ElementId) + sizeof(ImageShift) + sizeof(Image) + sizeof(Vec3) + 3 * sizeof(Vec3) + sizeof(ContactId);
+  // ids 8, image shift 4 and key 12, spring 24, outputs 72, transposed index 4 and its element ids 4.
+  const double list_bytes = 2 * sizeof(ElementId) + sizeof(ImageShift) + sizeof(Image) + sizeof(Vec3) +
+                            3 * sizeof(Vec3) + sizeof(ContactId) + sizeof(ElementId);
   EXPECT_GE(static_cast<double>(s.memory.contacts), list_bytes * pairs);
   EXPECT_LE(static_cast<double>(s.memory.contacts), 1.25 * list_bytes * pairs + 3.0 * rows);
   EXPECT_EQ(s.memory.total(), s.memory.elements + s.memory.clumps + s.memory.walls + s.memory.contacts +
@@ -181,6 +181,26 @@ TEST(Memory, PreviousListHoldsOnlyTheMergeKeys) {
   std::printf("per pair: %.0f bytes in the list, %.0f in the previous one; %.0f bytes per element in all\n",
               static_cast<double>(s.memory.contacts) / pairs, static_cast<double>(s.memory.spare_contacts) / pairs,
               static_cast<double>(s.memory.total()) / static_cast<double>(s.elements));
+}
+
+// A restored state's contact list must name elements of this system: the
+// column index is rebuilt from it, and a bad id would be written out of range.
+// A good state restores to the same column index as the run had.
+TEST(State, RestoreRebuildsTheColumnIndexAndRefusesUnknownElements) {
+  QuietSimulation q(quiet_params(1e-6, table3_contact()));
+  const TemplateId t = q.sim.add_template(ClumpTemplate::sphere(40e-6, kDensity));
+  for (int k = 0; k < 3; ++k) q.sim.add_clump(t, at(Vec3(79.8e-6 * k, 0, 0)));  // touching
+  q.sim.initialize();
+  q.sim.step(10);
+  ASSERT_GT(q.sim.contacts().size(), 0u);
+  const ContactStore before = q.sim.contacts();
+  q.sim.restore_dynamic_state(q.sim.dynamic_state());
+  EXPECT_EQ(q.sim.contacts().column_start, before.column_start);
+  EXPECT_EQ(q.sim.contacts().column_pairs, before.column_pairs);
+  EXPECT_EQ(q.sim.contacts().column_element, before.column_element);
+  DynamicState bad = q.sim.dynamic_state();
+  bad.contacts.second[0] = 3;  // there are elements 0, 1 and 2
+  EXPECT_THROW(q.sim.restore_dynamic_state(std::move(bad)), SetupError);
 }
 
 }  // namespace
