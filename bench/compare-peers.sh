@@ -97,7 +97,23 @@ run $4
 EOF
 }
 
-liggghts_restitution_input() {  # the same two spheres as `regolith_peers restitution`
+# The two spheres of `regolith_peers restitution` meeting head-on, for either peer.
+two_spheres_meet() {
+  cat <<'EOF'
+create_atoms 1 single -4.02e-5 0 0 units box
+create_atoms 1 single 4.02e-5 0 0 units box
+set atom * diameter 8.0e-5 density 2700
+group a id 1
+group b id 2
+velocity a set 0.01 0 0 units box
+velocity b set -0.01 0 0 units box
+fix integr all nve/sphere
+variable e equal (vx[2]-vx[1])/0.02
+run 200
+EOF
+}
+
+liggghts_restitution_input() {
   cat <<EOF
 atom_style granular
 atom_modify map array
@@ -109,16 +125,7 @@ region box block -2e-4 2e-4 -2e-4 2e-4 -2e-4 2e-4 units box
 create_box 1 box
 neighbor 1.0e-5 bin
 $(material)
-create_atoms 1 single -4.02e-5 0 0 units box
-create_atoms 1 single 4.02e-5 0 0 units box
-set atom * diameter 8.0e-5 density 2700
-group a id 1
-group b id 2
-velocity a set 0.01 0 0 units box
-velocity b set -0.01 0 0 units box
-fix integr all nve/sphere
-variable e equal (vx[2]-vx[1])/0.02
-run 200
+$(two_spheres_meet)
 print "LIGGGHTS_RESTITUTION \${e}"
 EOF
 }
@@ -182,7 +189,7 @@ run $4
 EOF
 }
 
-lammps_restitution_input() {  # the same two spheres as `regolith_peers restitution`
+lammps_restitution_input() {
   cat <<EOF
 atom_style sphere
 atom_modify map array
@@ -196,16 +203,7 @@ neighbor 1.0e-5 bin
 pair_style granular
 pair_coeff * * ${lammps_law}
 timestep 1.0e-6
-create_atoms 1 single -4.02e-5 0 0 units box
-create_atoms 1 single 4.02e-5 0 0 units box
-set atom * diameter 8.0e-5 density 2700
-group a id 1
-group b id 2
-velocity a set 0.01 0 0 units box
-velocity b set -0.01 0 0 units box
-fix integr all nve/sphere
-variable e equal (vx[2]-vx[1])/0.02
-run 200
+$(two_spheres_meet)
 print "LAMMPS_RESTITUTION \${e}"
 EOF
 }
