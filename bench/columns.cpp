@@ -1,12 +1,12 @@
 #include "bench/columns.hpp"
 
+#include "engine/atomic_file.hpp"
 #include "engine/lattice_fill.hpp"
 #include "engine/random.hpp"
 #include "engine/spatial_order.hpp"
 
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <stdexcept>
 #include <vector>
 
@@ -156,20 +156,20 @@ std::size_t write_liggghts_data(const Column& column, const std::filesystem::pat
     zmax = std::max(zmax, el.position[e].z());
     rmax = std::max(rmax, el.radius[e]);
   }
-  std::ofstream out(file);
-  out.precision(17);
-  out << "LIGGGHTS data file: regolith peer case B1, " << el.size() << " spheres\n\n"
-      << el.size() << " atoms\n1 atom types\n\n"
-      << -2.0 * rmax << " " << column.width + 2.0 * rmax << " xlo xhi\n"
-      << 0.0 << " " << column.depth << " ylo yhi\n"
-      << -2.0 * rmax << " " << zmax + 2.0 * rmax << " zlo zhi\n\nAtoms\n\n";
-  for (std::size_t e = 0; e < el.size(); ++e) {
-    Vec3 x = el.position[e];
-    x.y() -= column.depth * std::floor(x.y() / column.depth);
-    out << e + 1 << " 1 " << 2.0 * el.radius[e] << " " << kDensity << " " << x.x() << " " << x.y() << " " << x.z()
-        << "\n";
-  }
-  if (!out) throw std::runtime_error("cannot write " + file.string());
+  write_file_atomically(file, [&](std::ostream& out) {
+    out.precision(17);
+    out << "LIGGGHTS data file: regolith peer case B1, " << el.size() << " spheres\n\n"
+        << el.size() << " atoms\n1 atom types\n\n"
+        << -2.0 * rmax << " " << column.width + 2.0 * rmax << " xlo xhi\n"
+        << 0.0 << " " << column.depth << " ylo yhi\n"
+        << -2.0 * rmax << " " << zmax + 2.0 * rmax << " zlo zhi\n\nAtoms\n\n";
+    for (std::size_t e = 0; e < el.size(); ++e) {
+      Vec3 x = el.position[e];
+      x.y() -= column.depth * std::floor(x.y() / column.depth);
+      out << e + 1 << " 1 " << 2.0 * el.radius[e] << " " << kDensity << " " << x.x() << " " << x.y() << " " << x.z()
+          << "\n";
+    }
+  });
   return el.size();
 }
 
@@ -186,8 +186,7 @@ std::size_t write_lammps_data(const Column& column, const std::filesystem::path&
     rmax = std::max(rmax, el.radius[e]);
   }
   const bool rigid = cl.size() != el.size();
-  {
-    std::ofstream out(file);
+  write_file_atomically(file, [&](std::ostream& out) {
     out.precision(17);
     out << "LAMMPS data file: regolith peer case " << (rigid ? "B2, " : "B1, ") << el.size() << " spheres in "
         << cl.size() << " clumps\n\n"
@@ -213,25 +212,23 @@ std::size_t write_lammps_data(const Column& column, const std::filesystem::path&
     for (ClumpId c = 0; c < cl.size(); ++c)
       for (std::uint32_t k = 0; k < cl.element_count[c]; ++k)
         out << cl.first_element[c] + k + 1 << " " << c + 1 << "\n";
-    if (!out) throw std::runtime_error("cannot write " + file.string());
-  }
-  if (rigid) {
-    std::ofstream out(rigid_file);
-    out.precision(17);
-    out << "# regolith peer case B2: mass, centre of mass, inertia tensor (world frame), velocity, angular "
-           "momentum, image of each clump\n"
-        << cl.size() << "\n";
-    for (ClumpId c = 0; c < cl.size(); ++c) {
-      Vec3 centre = cl.position[c];
-      centre.y() -= depth * wrap(centre.y());
-      const Mat3 rotation = cl.orientation[c].toRotationMatrix();
-      const Mat3 inertia = rotation * cl.inertia[c].asDiagonal() * rotation.transpose();
-      out << c + 1 << " " << cl.mass[c] << " " << centre.x() << " " << centre.y() << " " << centre.z() << " "
-          << inertia(0, 0) << " " << inertia(1, 1) << " " << inertia(2, 2) << " " << inertia(0, 1) << " "
-          << inertia(0, 2) << " " << inertia(1, 2) << " 0 0 0 0 0 0 0 0 0\n";
-    }
-    if (!out) throw std::runtime_error("cannot write " + rigid_file.string());
-  }
+  });
+  if (rigid)
+    write_file_atomically(rigid_file, [&](std::ostream& out) {
+      out.precision(17);
+      out << "# regolith peer case B2: mass, centre of mass, inertia tensor (world frame), velocity, angular "
+             "momentum, image of each clump\n"
+          << cl.size() << "\n";
+      for (ClumpId c = 0; c < cl.size(); ++c) {
+        Vec3 centre = cl.position[c];
+        centre.y() -= depth * wrap(centre.y());
+        const Mat3 rotation = cl.orientation[c].toRotationMatrix();
+        const Mat3 inertia = rotation * cl.inertia[c].asDiagonal() * rotation.transpose();
+        out << c + 1 << " " << cl.mass[c] << " " << centre.x() << " " << centre.y() << " " << centre.z() << " "
+            << inertia(0, 0) << " " << inertia(1, 1) << " " << inertia(2, 2) << " " << inertia(0, 1) << " "
+            << inertia(0, 2) << " " << inertia(1, 2) << " 0 0 0 0 0 0 0 0 0\n";
+      }
+    });
   return el.size();
 }
 
