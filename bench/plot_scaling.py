@@ -22,7 +22,7 @@ fig, ax = plt.subplots(figsize=(6, 4))
 for (engine, threads), pts in sorted(series.items()):
     n = sorted(pts)
     ax.plot(n, [statistics.median(pts[k]) for k in n], marker="o" if engine == "regolith" else "s",
-            linestyle="-" if threads == 1 else "--", label=f"{engine}, {threads} {'rank' if engine == 'liggghts' else 'thread'}{'s' if threads > 1 else ''}")
+            linestyle="-" if threads == 1 else "--", label=f"{engine}, {threads} {'thread' if engine == 'regolith' else 'rank'}{'s' if threads > 1 else ''}")
 ax.set_xscale("log")
 ax.set_xlabel("elements (B1 settled column)")
 ax.set_ylabel("element-steps / s")

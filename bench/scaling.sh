@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Element-steps/s against elements (3k, 30k, 300k) for B1 settled, regolith and
-# LIGGGHTS at 1 and 2 threads/ranks, through bench/compare-peers.sh (same
+# its peers (LIGGGHTS, LAMMPS) at 1 and 2 threads/ranks, through bench/compare-peers.sh (same
 # specimens, alternating engines), then the plot docs/benchmark-scaling.png.
 # Steps per size: about 6e7 element-steps per run (STEPS_BUDGET).
 # Usage: bench/scaling.sh [REPEATS (default 1)]   (BUILD_DIR as for compare-peers.sh)
