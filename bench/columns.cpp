@@ -180,6 +180,12 @@ std::size_t write_lammps_data(const Column& column, const std::filesystem::path&
   const ClumpStore& cl = sim.clumps();
   const double depth = column.depth;
   auto wrap = [depth](double y) { return static_cast<int>(std::floor(y / depth)); };
+  // A clump's centre of mass moved into the period; its spheres follow it unwrapped.
+  auto centre_in_period = [&](ClumpId c) {
+    Vec3 x = cl.position[c];
+    x.y() -= depth * wrap(x.y());
+    return x;
+  };
   double zmax = 0.0, rmax = 0.0;
   for (std::size_t e = 0; e < el.size(); ++e) {
     zmax = std::max(zmax, el.position[e].z());
@@ -195,9 +201,8 @@ std::size_t write_lammps_data(const Column& column, const std::filesystem::path&
         << 0.0 << " " << depth << " ylo yhi\n"
         << -2.0 * rmax << " " << zmax + 2.0 * rmax << " zlo zhi\n\nAtoms # sphere\n\n";
     for (ClumpId c = 0; c < cl.size(); ++c) {
-      // The centre of mass in the period, each sphere where the rigid body puts it.
-      Vec3 centre = cl.position[c];
-      centre.y() -= depth * wrap(centre.y());
+      // Each sphere where the rigid body puts it, then into the period with its image flag.
+      const Vec3 centre = centre_in_period(c);
       const Mat3 rotation = cl.orientation[c].toRotationMatrix();
       for (std::uint32_t k = 0; k < cl.element_count[c]; ++k) {
         const ElementId e = cl.first_element[c] + k;
@@ -220,8 +225,7 @@ std::size_t write_lammps_data(const Column& column, const std::filesystem::path&
              "momentum, image of each clump\n"
           << cl.size() << "\n";
       for (ClumpId c = 0; c < cl.size(); ++c) {
-        Vec3 centre = cl.position[c];
-        centre.y() -= depth * wrap(centre.y());
+        const Vec3 centre = centre_in_period(c);
         const Mat3 rotation = cl.orientation[c].toRotationMatrix();
         const Mat3 inertia = rotation * cl.inertia[c].asDiagonal() * rotation.transpose();
         out << c + 1 << " " << cl.mass[c] << " " << centre.x() << " " << centre.y() << " " << centre.z() << " "

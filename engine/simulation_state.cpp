@@ -83,7 +83,8 @@ void Simulation::restore_dynamic_state(DynamicState s) {
       contacts_.second.size() == contacts_.size() && contacts_.row_start.back() == contacts_.size() &&
       std::all_of(contacts_.second.begin(), contacts_.second.end(), [ne](ElementId j) { return j < ne; });
   if (!pairs_fit) throw SetupError("restore_dynamic_state: the contact list names elements this system does not have");
-  // The column index is derived from the pairs (a checkpoint need not carry all of it).
+  // The column index is derived from the pairs: rebuilt here, whatever the state
+  // carried (checkpoints hold column_start and column_pairs, not column_element).
   contacts_.index_columns();
   // A state may carry a rolling-torque column its model does not keep (a
   // checkpoint holds whole histories), or lack one it keeps (zero then).
