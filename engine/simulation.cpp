@@ -251,17 +251,13 @@ void Simulation::set_clump_margins() {
 }
 
 void Simulation::rebuild_contacts() {
-  // Bring clumps back into the periodic box; their image counts keep the
-  // unwrapped positions (and with them the history keys) unchanged.
-  if (box_.any()) {
-    for (std::size_t c = 0; c < clumps_.size(); ++c) {
-      const Image w = box_.wrap_count(clumps_.position[c]);
-      if (w.isZero()) continue;
-      clumps_.position[c] -= box_.offset(w);
-      clumps_.image[c] += w;
-    }
-    place_elements(exec_, clumps_, elements_);
-  }
+  // Positions are not wrapped back into the periodic box here: the search bins
+  // each element into it, and pairs carry the image shift. Wrapping at a
+  // rebuild would round a clump's position at a moment that depends on the skin
+  // and the margins, and so make the results depend on them; unwrapped, the
+  // schedule of rebuilds changes nothing but the run time. (A state restored
+  // from an older checkpoint may hold wrapped clumps with image counts; the
+  // history keys subtract them.)
   set_clump_margins();
   const NeighborInput in{elements_.position, reach_radius_, elements_.owner, clumps_.image};
   // The list is rebuilt in place, its history merged from a copy of the pairs

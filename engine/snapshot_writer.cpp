@@ -14,11 +14,15 @@ SnapshotEntry write_snapshot(const std::filesystem::path& dir, const std::string
   std::vector<double> position(3 * n), velocity(3 * n);
   std::vector<std::uint32_t> clump(n);
   std::vector<std::uint8_t> fixed(n);
+  const PeriodicBox& box = sim.periodic_box();
   for (std::size_t k = 0; k < n; ++k) {
     const ClumpId owner = e.owner[k];
     const Vec3 v = c.velocity[owner] + c.angular_velocity[owner].cross(e.position[k] - c.position[owner]);
+    // The engine keeps positions unwrapped; the snapshot shows each clump, whole,
+    // at the image of its centre inside the periodic box.
+    const Vec3 x = e.position[k] - box.offset(box.wrap_count(c.position[owner]));
     for (int a = 0; a < 3; ++a) {
-      position[3 * k + a] = e.position[k][a];
+      position[3 * k + a] = x[a];
       velocity[3 * k + a] = v[a];
     }
     clump[k] = owner;

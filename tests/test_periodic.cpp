@@ -1,6 +1,6 @@
 // Periodic boundaries. A pair that touches across the boundary must feel the
 // same force, normal and tangential, as the same pair inside the box, even while
-// one sphere is wrapped back into the box mid-contact. A box thinner than the
+// one sphere's centre crosses the boundary mid-contact. A box thinner than the
 // cut-off lets a pair touch directly and through an image at once: those are
 // two contacts, each with its own tangential history.
 #include "support.hpp"
@@ -29,7 +29,7 @@ struct PairRun {
   std::vector<Vec3> force;  // on element 0 from element 1, every step
   std::vector<Vec3> velocity0, velocity1;
   std::uint64_t rebuilds = 0;
-  int wrapped_during_contact = 0;  // steps in contact with a clump's image count changed
+  int crossed_during_contact = 0;  // steps in contact at which sphere 0's centre crossed x = L
 };
 
 // Spheres 0 and 1 collide along x with a relative tangential (y) velocity while
@@ -39,7 +39,7 @@ PairRun drifting_collision(double x0) {
   const double r1 = 0.8e-4;
   const double length = 1.0e-3;
   SimulationParams p = quiet_params(1.0e-7, frictional_contact());
-  p.skin = 2.0e-6;  // rebuild (and wrap) every ~20 steps
+  p.skin = 2.0e-6;  // rebuild every ~20 steps
   QuietSimulation q(p);
   Simulation& sim = q.sim;
   sim.set_periodic(0, 0.0, length);
@@ -50,15 +50,17 @@ PairRun drifting_collision(double x0) {
                 at(Vec3(x1 >= length ? x1 - length : x1, 3.0e-4, 0.0), Vec3(0.495, -0.004, 0.0)));
   sim.initialize();
   PairRun run;
-  Image image0 = sim.clumps().image[0];
+  bool beyond = sim.clumps().position[0].x() >= length;
   for (int k = 0; k < 1200; ++k) {
     sim.step();
     const Vec3 f = pair_force_on_first(sim, 0, 1);
     run.force.push_back(f);
     run.velocity0.push_back(sim.clumps().velocity[0]);
     run.velocity1.push_back(sim.clumps().velocity[1]);
-    if (sim.clumps().image[0] != image0 && f.squaredNorm() > 0.0) ++run.wrapped_during_contact;
-    image0 = sim.clumps().image[0];
+    // Stored positions are not wrapped: the search bins them into the box.
+    const bool now_beyond = sim.clumps().position[0].x() >= length;
+    if (now_beyond != beyond && f.squaredNorm() > 0.0) ++run.crossed_during_contact;
+    beyond = now_beyond;
   }
   run.rebuilds = sim.rebuilds();
   return run;
@@ -79,7 +81,7 @@ TEST(Periodic, PairAcrossBoundaryFeelsSameForceAsPairInsideBox) {
   }
   ASSERT_GT(touching, 500) << "the pair should be in contact for most of the run";
   ASSERT_GT(peak_tangential, 0.05 * peak) << "the tangential force should be a sizeable part of the test";
-  EXPECT_EQ(across.wrapped_during_contact, 1) << "sphere 0 should be wrapped back into the box mid-contact";
+  EXPECT_EQ(across.crossed_during_contact, 1) << "sphere 0 should cross the boundary mid-contact";
   EXPECT_GT(across.rebuilds, 20u);
   double worst = 0.0;
   double worst_tangential = 0.0;

@@ -1,8 +1,9 @@
-// The Verlet skin is a performance setting only. Without periodic axes (where
-// clumps are wrapped at rebuilds), runs with a thin and a thick skin must be
-// bitwise identical: the contact list holds every touching pair either way
-// (apart pairs add exact zeros), and the fused wall pass skips only walls an
-// element cannot reach before the next rebuild. Clumps of four spheres take
+// The Verlet skin is a performance setting only: runs with a thin and a thick
+// skin must be bitwise identical: the contact list holds every touching pair
+// either way (apart pairs add exact zeros), and the fused wall pass skips only
+// walls an element cannot reach before the next rebuild. With a periodic axis
+// too: positions are never wrapped at a rebuild (the search bins them into the
+// box), so the moments of the rebuilds round nothing. Clumps of four spheres take
 // the clump-first contact search; the box has plain walls and a bounded plate.
 #include "support.hpp"
 
@@ -21,9 +22,11 @@ struct RunResult {
   ClumpStore clumps;
   std::uint64_t rebuilds = 0;
   std::size_t wall_touches = 0;  // samples (every 100 steps) x elements with a force
+  std::size_t outside = 0;       // clumps whose centre ends beyond the periodic box
 };
 
-RunResult run_box(double skin) {
+// With periodic_y, y is periodic instead of walled.
+RunResult run_box(double skin, bool periodic_y = false) {
   SimulationParams p = quiet_params(2.0e-7, table3_contact());
   p.gravity = Vec3(0.0, 0.0, -9.81);
   p.skin = skin;
@@ -36,8 +39,12 @@ RunResult run_box(double skin) {
   sim.add_wall(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ()));
   sim.add_wall(plane_wall("x0", Vec3::Zero(), Vec3::UnitX()));
   sim.add_wall(plane_wall("x1", Vec3(side, 0.0, 0.0), -Vec3::UnitX()));
-  sim.add_wall(plane_wall("y0", Vec3::Zero(), Vec3::UnitY()));
-  sim.add_wall(plane_wall("y1", Vec3(0.0, side, 0.0), -Vec3::UnitY()));
+  if (periodic_y) {
+    sim.set_periodic(1, 0.0, side);
+  } else {
+    sim.add_wall(plane_wall("y0", Vec3::Zero(), Vec3::UnitY()));
+    sim.add_wall(plane_wall("y1", Vec3(0.0, side, 0.0), -Vec3::UnitY()));
+  }
   // A shelf: a plate across part of the box, hit from above and at its rim.
   Wall shelf = plane_wall("shelf", Vec3(0.0, 0.0, 0.35 * side), Vec3::UnitZ());
   shelf.lo = Vec3(0.0, 0.0, 0.35 * side);
@@ -68,7 +75,17 @@ RunResult run_box(double skin) {
   }
   out.clumps = sim.clumps();
   out.rebuilds = sim.rebuilds();
+  for (const Vec3& x : out.clumps.position) out.outside += x.y() < 0.0 || x.y() >= side;
   return out;
+}
+
+void expect_same_clumps(const ClumpStore& a, const ClumpStore& b) {
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a.position[k], b.position[k]) << "clump " << k;
+    ASSERT_EQ(a.velocity[k], b.velocity[k]) << "clump " << k;
+    ASSERT_EQ(a.angular_velocity[k], b.angular_velocity[k]) << "clump " << k;
+    ASSERT_EQ(a.orientation[k].coeffs(), b.orientation[k].coeffs()) << "clump " << k;
+  }
 }
 
 TEST(SkinInvariance, ThinAndThickSkinGiveBitwiseTheSameRunWithoutPeriodicAxes) {
@@ -82,12 +99,19 @@ TEST(SkinInvariance, ThinAndThickSkinGiveBitwiseTheSameRunWithoutPeriodicAxes) {
   EXPECT_GT(thin.rebuilds, 4 * thick.rebuilds);
   EXPECT_GT(thin.wall_touches, 300u);
   EXPECT_EQ(thin.wall_touches, thick.wall_touches);
-  for (std::size_t k = 0; k < thin.clumps.size(); ++k) {
-    ASSERT_EQ(thin.clumps.position[k], thick.clumps.position[k]) << "clump " << k;
-    ASSERT_EQ(thin.clumps.velocity[k], thick.clumps.velocity[k]) << "clump " << k;
-    ASSERT_EQ(thin.clumps.angular_velocity[k], thick.clumps.angular_velocity[k]) << "clump " << k;
-    ASSERT_EQ(thin.clumps.orientation[k].coeffs(), thick.clumps.orientation[k].coeffs()) << "clump " << k;
-  }
+  expect_same_clumps(thin.clumps, thick.clumps);
+}
+
+TEST(SkinInvariance, ThinAndThickSkinGiveBitwiseTheSameRunAcrossAPeriodicAxis) {
+  const RunResult thin = run_box(1.0e-6, true);
+  const RunResult thick = run_box(2.0e-5, true);
+  std::printf("periodic y: rebuilds thin %llu, thick %llu; %zu clumps end beyond the box\n",
+              static_cast<unsigned long long>(thin.rebuilds), static_cast<unsigned long long>(thick.rebuilds),
+              thin.outside);
+  EXPECT_GT(thin.rebuilds, 4 * thick.rebuilds);
+  EXPECT_GT(thin.outside, 20u) << "clumps should cross the periodic boundary";
+  EXPECT_EQ(thin.wall_touches, thick.wall_touches);
+  expect_same_clumps(thin.clumps, thick.clumps);
 }
 
 // Rebuild schedule. Each clump has a margin, its share of the cut-off beyond
