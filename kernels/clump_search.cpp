@@ -5,7 +5,12 @@
 // dozens of elements each, most of them out of reach; clump cells hold a few.
 #include "kernels/candidate_search.hpp"
 
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <functional>
 #include <numeric>
+#include <utility>
 
 namespace regolith {
 namespace {
@@ -28,6 +33,49 @@ bool clump_ranges(std::span<const ClumpId> owner, std::size_t clumps, CellGrid& 
 }
 
 constexpr std::size_t kClumpChunk = 512;
+
+// Clumps whose bounds are far beyond the rest's (a few fast ones, whose margins
+// cover many steps of flight) would size every cell for themselves. At most
+// kMaxOversize clumps, and only those beyond 1.5 times the bound of the largest
+// clump that stays in the cells, are left out of them and searched against
+// every clump instead. Flags them in `oversize` (by position in `bounds`).
+constexpr std::size_t kMaxOversize = 32;
+
+std::size_t flag_oversize(const std::vector<double>& bounds, std::vector<std::uint8_t>& oversize) {
+  oversize.assign(bounds.size(), 0);
+  const std::size_t most = std::min(kMaxOversize, bounds.size() / 16);
+  if (most == 0) return 0;
+  std::vector<double> sorted(bounds);
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(most), sorted.end(),
+                   std::greater<>());
+  const double limit = 1.5 * sorted[most];
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < bounds.size(); ++k)
+    if (bounds[k] > limit) {
+      oversize[k] = 1;
+      ++count;
+    }
+  return count;
+}
+
+// The image shifts s that bring b's stored centre within `reach` of a's:
+// visit(s) for each, brute force over the periods crossed.
+template <class Visit>
+void for_each_image_within(const PeriodicBox& box, const Vec3& a, const Vec3& b, double reach, Visit&& visit) {
+  std::array<int, 3> lo{}, hi{};
+  for (int k = 0; k < 3; ++k)
+    if (box.periodic[k]) {
+      const double d = a[k] - b[k];
+      lo[k] = static_cast<int>(std::ceil((d - reach) / box.length(k)));
+      hi[k] = static_cast<int>(std::floor((d + reach) / box.length(k)));
+    }
+  for (int z = lo[2]; z <= hi[2]; ++z)
+    for (int y = lo[1]; y <= hi[1]; ++y)
+      for (int x = lo[0]; x <= hi[0]; ++x) {
+        const Image s(x, y, z);
+        if ((b + box.offset(s) - a).squaredNorm() < reach * reach) visit(s);
+      }
+}
 
 }  // namespace
 
@@ -59,20 +107,28 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
       grid.clump_bound[c] = bound * (1.0 + 1e-12);
     }
   });
+  std::vector<double> all_bounds(grid.clump_id.size());
+  for (std::size_t k = 0; k < grid.clump_id.size(); ++k) all_bounds[k] = grid.clump_bound[grid.clump_id[k]];
+  std::vector<std::uint8_t> oversize;
+  flag_oversize(all_bounds, oversize);
+  // The clumps in the cells, in clump id order.
+  std::vector<ClumpId> binned_id;
+  std::vector<Vec3> centres;
+  std::vector<double> bounds;
   double max_bound = 0.0;
-  for (double r : grid.clump_bound) max_bound = std::max(max_bound, r);
-  std::vector<Vec3> centres(grid.clump_id.size());
-  std::vector<double> bounds(grid.clump_id.size());
   for (std::size_t k = 0; k < grid.clump_id.size(); ++k) {
-    centres[k] = grid.clump_centre[grid.clump_id[k]];
-    bounds[k] = grid.clump_bound[grid.clump_id[k]];
+    if (oversize[k]) continue;
+    binned_id.push_back(grid.clump_id[k]);
+    centres.push_back(grid.clump_centre[grid.clump_id[k]]);
+    bounds.push_back(all_bounds[k]);
+    max_bound = std::max(max_bound, all_bounds[k]);
   }
   CellBins& bins = grid.clump_bins;
-  bin_elements(NeighborInput{centres, bounds, grid.clump_id, in.clump_image}, box, 2.0 * max_bound + skin, bins);
+  bin_elements(NeighborInput{centres, bounds, binned_id, in.clump_image}, box, 2.0 * max_bound + skin, bins);
 
   // The clumps near each clump, both ways round, with the image shift that
   // brings the nearby one's stored positions next to this one's.
-  const std::size_t binned = grid.clump_id.size();
+  const std::size_t binned = binned_id.size();
   const std::size_t clump_chunks = (binned + kClumpChunk - 1) / kClumpChunk;
   std::vector<std::vector<CellGrid::Near>> near(clump_chunks);
   grid.near_start.assign(clumps + 1, 0);
@@ -80,7 +136,7 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
     std::array<std::vector<AxisStep>, 3> steps;
     const std::size_t end = std::min(binned, (chunk + 1) * kClumpChunk);
     for (std::size_t k = chunk * kClumpChunk; k < end; ++k) {
-      const ClumpId a = grid.clump_id[k];
+      const ClumpId a = binned_id[k];
       const Vec3 xa = centres[k] - box.offset(bins.wrap[k]);
       const std::size_t before = near[chunk].size();
       for_each_cell_within(bins, box, bins.cell_of[k], xa, bounds[k] + max_bound + skin, steps,
@@ -97,6 +153,26 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
       grid.near_start[a + 1] = static_cast<std::uint32_t>(near[chunk].size() - before);
     }
   });
+  // The oversize clumps against every clump, both ways round (an oversize pair
+  // from each side's own pass); a clump's entries from here follow those from
+  // the cells.
+  std::vector<std::uint32_t> from_cells(grid.near_start.begin() + 1, grid.near_start.end());
+  std::vector<std::pair<ClumpId, CellGrid::Near>> extra;
+  for (std::size_t k = 0; k < grid.clump_id.size(); ++k) {
+    if (!oversize[k]) continue;
+    const ClumpId a = grid.clump_id[k];
+    for (std::size_t m = 0; m < grid.clump_id.size(); ++m) {
+      const ClumpId b = grid.clump_id[m];
+      if (b == a) continue;
+      for_each_image_within(box, grid.clump_centre[a], grid.clump_centre[b], all_bounds[k] + all_bounds[m] + skin,
+                            [&](const Image& s) {
+                              extra.push_back({a, {b, s}});
+                              if (!oversize[m]) extra.push_back({b, {a, Image(-s)}});
+                            });
+    }
+  }
+  std::stable_sort(extra.begin(), extra.end(), [](const auto& x, const auto& y) { return x.first < y.first; });
+  for (const auto& e : extra) ++grid.near_start[e.first + 1];
   std::partial_sum(grid.near_start.begin(), grid.near_start.end(), grid.near_start.begin());
   grid.near.resize(grid.near_start[clumps]);
   for (std::size_t chunk = 0; chunk < clump_chunks; ++chunk) {
@@ -104,11 +180,15 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
     auto from = near[chunk].begin();
     const std::size_t end = std::min(binned, (chunk + 1) * kClumpChunk);
     for (std::size_t k = chunk * kClumpChunk; k < end; ++k) {
-      const ClumpId a = grid.clump_id[k];
-      const std::uint32_t count = grid.near_start[a + 1] - grid.near_start[a];
-      std::copy_n(from, count, grid.near.begin() + grid.near_start[a]);
-      from += count;
+      const ClumpId a = binned_id[k];
+      std::copy_n(from, from_cells[a], grid.near.begin() + grid.near_start[a]);
+      from += from_cells[a];
     }
+  }
+  for (std::size_t q = 0; q < extra.size();) {
+    const ClumpId a = extra[q].first;
+    auto to = grid.near.begin() + grid.near_start[a] + from_cells[a];
+    for (; q < extra.size() && extra[q].first == a; ++q) *to++ = extra[q].second;
   }
 
   // Each element against the elements of its clump's nearby clumps.

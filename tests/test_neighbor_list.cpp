@@ -168,6 +168,18 @@ TEST(NeighborList, ClumpSearchMatchesBruteForce) {
   EXPECT_FALSE(grid.near.empty());
 }
 
+TEST(NeighborList, ClumpSearchWithAFewFastClumpsMatchesBruteForce) {
+  // Three clumps whose elements reach far (the margins of fast clumps) are
+  // left out of the clump cells, which stay sized for the rest, and are searched
+  // against every clump and image instead.
+  Cloud c = make_cloud(600, 12, 1.2e-3, 4, 10);
+  for (std::size_t e = 0; e < c.position.size(); ++e)
+    if (c.owner[e] == 3 || c.owner[e] == 4 || c.owner[e] == 40) c.radius[e] += 4.0e-4;
+  const CellGrid grid = expect_matches_brute_force(c);
+  ASSERT_FALSE(grid.clump_id.empty());
+  EXPECT_EQ(grid.clump_bins.sorted.size() + 3, grid.clump_id.size()) << "the three should be out of the cells";
+}
+
 TEST(NeighborList, ClumpsWithScatteredElementIdsFallBackToElementSearch) {
   Cloud c = make_cloud(600, 10, 1.2e-3, 4, 10);
   // Reverse every other pair of neighbouring ids: the clumps' elements are no
