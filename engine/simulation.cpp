@@ -223,8 +223,12 @@ void Simulation::check_initial_overlaps() const {
 namespace {
 // A fast clump's margin lasts this many steps at the speed it has at a rebuild,
 constexpr double kMarginSteps = 50.0;
-// up to this many skins.
-constexpr double kMaxMarginSkins = 2.0;
+// up to this many skins. Sixteen rather than two since the clump search keeps
+// a few far-reaching clumps out of its cells (kernels/clump_search.cpp): a grain
+// bouncing or spinning above a settled column no longer forces a rebuild of
+// everything every 20-30 steps (docs/benchmarks.md, twelfth round). More steps
+// than 50 give every moving clump more candidate pairs and cost far more.
+constexpr double kMaxMarginSkins = 16.0;
 }  // namespace
 
 void Simulation::set_clump_margins() {

@@ -46,8 +46,7 @@ std::size_t flag_oversize(const std::vector<double>& bounds, std::vector<std::ui
   const std::size_t most = std::min(kMaxOversize, bounds.size() / 16);
   if (most == 0) return 0;
   std::vector<double> sorted(bounds);
-  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(most), sorted.end(),
-                   std::greater<>());
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(most), sorted.end(), std::greater<>());
   const double limit = 1.5 * sorted[most];
   std::size_t count = 0;
   for (std::size_t k = 0; k < bounds.size(); ++k)

@@ -89,7 +89,7 @@ void expect_same_clumps(const ClumpStore& a, const ClumpStore& b) {
 }
 
 TEST(SkinInvariance, ThinAndThickSkinGiveBitwiseTheSameRunWithoutPeriodicAxes) {
-  const RunResult thin = run_box(1.0e-6);
+  const RunResult thin = run_box(1.0e-7);
   const RunResult thick = run_box(2.0e-5);
   std::printf("rebuilds: thin skin %llu, thick skin %llu; element-steps with a force %zu\n",
               static_cast<unsigned long long>(thin.rebuilds), static_cast<unsigned long long>(thick.rebuilds),
@@ -103,7 +103,7 @@ TEST(SkinInvariance, ThinAndThickSkinGiveBitwiseTheSameRunWithoutPeriodicAxes) {
 }
 
 TEST(SkinInvariance, ThinAndThickSkinGiveBitwiseTheSameRunAcrossAPeriodicAxis) {
-  const RunResult thin = run_box(1.0e-6, true);
+  const RunResult thin = run_box(1.0e-7, true);
   const RunResult thick = run_box(2.0e-5, true);
   std::printf("periodic y: rebuilds thin %llu, thick %llu; %zu clumps end beyond the box\n",
               static_cast<unsigned long long>(thin.rebuilds), static_cast<unsigned long long>(thick.rebuilds),
@@ -116,7 +116,7 @@ TEST(SkinInvariance, ThinAndThickSkinGiveBitwiseTheSameRunAcrossAPeriodicAxis) {
 
 // Rebuild schedule. Each clump has a margin, its share of the cut-off beyond
 // touching: half the skin, or for a fast clump what it covers in 50 steps at
-// its speed at the rebuild, at most two skins. The list goes stale when two
+// its speed at the rebuild, at most sixteen skins. The list goes stale when two
 // clumps may have closed their gap by their two margins, i.e. when the two
 // largest (displacement - margin) sum to zero or more.
 struct MoverRun {
@@ -165,7 +165,9 @@ void expect_lone_mover_interval(double speed, double margin) {
   const double per_rebuild = margin + 0.5 * kSkin;
   std::printf("speed %.2f m/s: travel %.3g um, %llu rebuilds after the first, %.3g expected\n", speed, run.travel * 1e6,
               static_cast<unsigned long long>(run.rebuilds - 1), run.travel / per_rebuild);
-  EXPECT_NEAR(static_cast<double>(run.rebuilds - 1), run.travel / per_rebuild, 1.0);
+  // Each rebuild comes at the first step past the margin: up to one step's travel late.
+  const double expected = run.travel / per_rebuild;
+  EXPECT_NEAR(static_cast<double>(run.rebuilds - 1), expected, 1.0 + expected * speed * kStep / per_rebuild);
   EXPECT_TRUE(run.always_listed);
 }
 
@@ -175,7 +177,8 @@ TEST(RebuildSchedule, ASlowLoneMoverRebuildsOncePerSkinOfTravel) {
 
 TEST(RebuildSchedule, AFastLoneMoverGetsTheMarginItCoversInFiftySteps) {
   expect_lone_mover_interval(0.3, 50.0 * kStep * 0.3);  // 1.5 um
-  expect_lone_mover_interval(1.0, 2.0 * kSkin);         // 5 um, capped at two skins
+  expect_lone_mover_interval(1.0, 50.0 * kStep * 1.0);  // 5 um
+  expect_lone_mover_interval(4.0, 16.0 * kSkin);        // 20 um, capped at sixteen skins
 }
 
 TEST(RebuildSchedule, TwoMoversHeadOnStayListedAndMeet) {
