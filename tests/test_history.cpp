@@ -133,7 +133,7 @@ RollerRun roll(double skin, int steps, double rolling_friction = 0.0) {
 
 TEST(History, TangentialForceIsContinuousAcrossContactListRebuilds) {
   const int steps = 6000;
-  const RollerRun often = roll(1.0e-8, steps);  // rebuilds every few steps
+  const RollerRun often = roll(1.0e-9, steps);  // rebuilds every few steps
   const RollerRun never = roll(1.0e-4, steps);  // the skin outlasts the run
   EXPECT_EQ(never.rebuilds, 1u) << "the reference run should keep its first contact list";
   EXPECT_GT(often.rebuilds, static_cast<std::uint64_t>(steps / 10));
@@ -177,7 +177,7 @@ TEST(History, TangentialForceIsContinuousAcrossContactListRebuilds) {
 // rebuilds as the tangential spring does, and the plain law keeps no column for it.
 TEST(History, RollingTorqueIsCarriedAcrossContactListRebuilds) {
   const int steps = 3000;
-  const RollerRun often = roll(1.0e-8, steps, 0.05);
+  const RollerRun often = roll(1.0e-9, steps, 0.05);
   const RollerRun never = roll(1.0e-4, steps, 0.05);
   ASSERT_EQ(never.rebuilds, 1u);
   ASSERT_GT(often.rebuilds, 50u);  // rolling resistance slows the roller: fewer than the plain law's
@@ -190,7 +190,7 @@ TEST(History, RollingTorqueIsCarriedAcrossContactListRebuilds) {
   std::printf("largest rolling torque %.3e N m; largest difference between the runs %.2e of it\n", largest,
               worst / largest);
   EXPECT_LT(worst, 1e-9 * largest);
-  EXPECT_TRUE(roll(1.0e-8, 10).rolling.empty()) << "the plain law should keep no rolling-torque column";
+  EXPECT_TRUE(roll(1.0e-9, 10).rolling.empty()) << "the plain law should keep no rolling-torque column";
 }
 
 }  // namespace

@@ -120,7 +120,7 @@ struct DoubleImage {
   static SimulationParams params() {
     SimulationParams p = quiet_params(1.0e-6, frictional_contact());
     p.max_initial_overlap = 0.2;  // both contacts start 0.1 R deep
-    p.skin = 1.0e-8;              // rebuild, and carry both histories over, every few steps of sliding
+    p.skin = 1.0e-9;              // rebuild, and carry both histories over, every few steps of sliding
     return p;
   }
 };
