@@ -152,7 +152,11 @@ CollapseSpecimen build_collapse_specimen(const CollapseScenario& s, int threads)
   if (params.skin == 0.0) {
     // The engine's default skin follows the smallest element, which in a clump
     // library can be a tenth of the typical one; rebuilding the contact list for
-    // it would dominate the run. A fifth of the mean element radius instead.
+    // it would dominate the run. A tenth of the mean element radius instead:
+    // moving grains get margins for their speed anyway, and a thinner skin
+    // leaves fewer apart pairs for the pair pass and the sums (C's settling
+    // and flow 11-13% faster than with a fifth, docs/benchmarks.md, twelfth
+    // round). The skin changes no result, only the run time.
     double radius_sum = 0.0;
     std::size_t count = 0;
     for (std::size_t k : out.library_index)
@@ -160,7 +164,7 @@ CollapseSpecimen build_collapse_specimen(const CollapseScenario& s, int threads)
         radius_sum += r;
         ++count;
       }
-    params.skin = 0.2 * radius_sum / static_cast<double>(count);
+    params.skin = 0.1 * radius_sum / static_cast<double>(count);
   }
   auto sim = std::make_unique<Simulation>(params);
   std::vector<TemplateId> ids;

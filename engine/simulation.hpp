@@ -29,9 +29,11 @@
 namespace regolith {
 
 /// Raised whenever a change to the engine alters the bits of a run from the same
-/// inputs (a different rebuild schedule, a different order of sums); caches of
-/// results key on it, so that they never mix runs of two revisions.
-inline constexpr int kResultsRevision = 5;
+/// inputs (a different order of sums, different rounding); caches of results
+/// key on it, so that they never mix runs of two revisions. Since revision 6
+/// (positions no longer wrapped at rebuilds) the rebuild schedule is not such a
+/// change.
+inline constexpr int kResultsRevision = 6;
 
 struct ListStaleness;
 
