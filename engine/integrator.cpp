@@ -79,11 +79,14 @@ void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore
 }
 
 ListStaleness kick_drift_place(const Executor& exec, ClumpStore& clumps, ElementStore& elements, const Vec3& gravity,
-                               double h, double dt, std::span<const Vec3> reference, std::span<const double> margin) {
+                               double h, double dt, std::span<const Vec3> reference, std::span<const double> margin,
+                               const DriftLimits& limits) {
   const std::size_t n = clumps.size();
   const auto staleness = [&](std::size_t c, double moved2) {
     const double moved = std::sqrt(moved2);
-    return ListStaleness{moved - margin[c], -std::numeric_limits<double>::infinity(), moved - 2.0 * margin[c]};
+    const Vec3& x = clumps.position[c];
+    return ListStaleness{moved - margin[c], -std::numeric_limits<double>::infinity(), moved - 2.0 * margin[c],
+                         std::max((limits.lo - x).maxCoeff(), (x - limits.hi).maxCoeff())};
   };
   // Terms are groups of kRotationLanes clumps: the free rotations of a group's
   // bodies with unequal moments are solved side by side, with the arithmetic of

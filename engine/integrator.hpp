@@ -176,23 +176,34 @@ void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore
 /// skin): the two largest d - m, and the largest d - 2 m. Two clumps have closed
 /// their gap by at most d_a + d_b, so the list holds every pair that can touch
 /// while pair_first + pair_second < 0; each element has moved less than twice
-/// its clump's margin while wall < 0.
+/// its clump's margin while wall < 0. `beyond` is how far the furthest clump
+/// centre lies outside the drift limits (>= 0: outside).
 struct ListStaleness {
   double pair_first = -std::numeric_limits<double>::infinity();
   double pair_second = -std::numeric_limits<double>::infinity();
   double wall = -std::numeric_limits<double>::infinity();
+  double beyond = -std::numeric_limits<double>::infinity();
   /// Exact in any association and order: only max and min.
   static ListStaleness merge(const ListStaleness& a, const ListStaleness& b) {
     return {std::max(a.pair_first, b.pair_first),
             std::max(std::min(a.pair_first, b.pair_first), std::max(a.pair_second, b.pair_second)),
-            std::max(a.wall, b.wall)};
+            std::max(a.wall, b.wall), std::max(a.beyond, b.beyond)};
   }
+};
+
+/// A box around the periodic box, many periods wider along its periodic axes
+/// and unbounded along the others: how far stored (unwrapped) clump centres may
+/// drift before they are wrapped back.
+struct DriftLimits {
+  Vec3 lo = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  Vec3 hi = Vec3::Constant(std::numeric_limits<double>::infinity());
 };
 
 /// The first half of a step fused in one pass over clumps: half kick by h, drift
 /// by dt, element placement; measured against `reference` (the element
-/// positions at the last rebuild) and the clumps' margins.
+/// positions at the last rebuild), the clumps' margins and the drift limits.
 ListStaleness kick_drift_place(const Executor& exec, ClumpStore& clumps, ElementStore& elements, const Vec3& gravity,
-                               double h, double dt, std::span<const Vec3> reference, std::span<const double> margin);
+                               double h, double dt, std::span<const Vec3> reference, std::span<const double> margin,
+                               const DriftLimits& limits = {});
 
 }  // namespace regolith

@@ -154,6 +154,18 @@ void Simulation::initialize() {
           " of the single-contact stability limit (" + stability_.reason +
           "); elements with several contacts may go unstable");
 
+  // Stored positions drift unwrapped (see rebuild_contacts) until a clump is
+  // kDriftPeriods periods outside the box; then all are wrapped back. A pair's
+  // image shift, the difference of its clumps' periods plus at most a thin
+  // box's few, then stays far inside the byte the list stores it in. The
+  // trigger reads positions only, so the wraps come at the same steps whatever
+  // the skin.
+  constexpr double kDriftPeriods = 32.0;
+  for (int a = 0; a < 3; ++a)
+    if (box_.periodic[a]) {
+      drift_lo_[a] = box_.lo[a] - kDriftPeriods * box_.length(a);
+      drift_hi_[a] = box_.hi[a] + kDriftPeriods * box_.length(a);
+    }
   const auto [r_min, r_max] = std::minmax_element(elements_.radius.begin(), elements_.radius.end());
   skin_ = params_.skin > 0.0 ? params_.skin : 0.2 * *r_min;
   // Pairs within the cohesive neck's reach of each other pull while apart, so
@@ -259,9 +271,8 @@ void Simulation::rebuild_contacts() {
   // each element into it, and pairs carry the image shift. Wrapping at a
   // rebuild would round a clump's position at a moment that depends on the skin
   // and the margins, and so make the results depend on them; unwrapped, the
-  // schedule of rebuilds changes nothing but the run time. (A state restored
-  // from an older checkpoint may hold wrapped clumps with image counts; the
-  // history keys subtract them.)
+  // schedule of rebuilds changes nothing but the run time (wrap_into_box has a
+  // trigger of its own).
   set_clump_margins();
   const NeighborInput in{elements_.position, reach_radius_, elements_.owner, clumps_.image};
   // The list is rebuilt in place, its history merged from a copy of the pairs
@@ -271,6 +282,16 @@ void Simulation::rebuild_contacts() {
   position_at_rebuild_ = elements_.position;
   build_wall_slots();
   ++rebuilds_;
+}
+
+void Simulation::wrap_into_box() {
+  for (std::size_t c = 0; c < clumps_.size(); ++c) {
+    const Image w = box_.wrap_count(clumps_.position[c]);
+    if (w.isZero()) continue;
+    clumps_.position[c] -= box_.offset(w);
+    clumps_.image[c] += w;
+  }
+  place_elements(exec_, clumps_, elements_);
 }
 
 bool Simulation::list_may_be_stale(const ListStaleness& moved) const {
@@ -366,11 +387,13 @@ void Simulation::step(std::size_t count) {
   for (std::size_t k = 0; k < count; ++k) {
     // Half kick, drift and element placement in one pass over clumps; the same
     // arithmetic per clump as the separate passes, so the same bits.
-    const ListStaleness moved =
-        kick_drift_place(exec_, clumps_, elements_, gravity, 0.5 * dt, dt, position_at_rebuild_, clump_margin_);
+    const ListStaleness moved = kick_drift_place(exec_, clumps_, elements_, gravity, 0.5 * dt, dt, position_at_rebuild_,
+                                                 clump_margin_, DriftLimits{drift_lo_, drift_hi_});
     time_ = static_cast<double>(steps_ + 1) * dt;
     lap(timings_.integrate);
-    if (list_may_be_stale(moved)) {
+    const bool drifted_far = moved.beyond >= 0.0;
+    if (drifted_far) wrap_into_box();
+    if (drifted_far || list_may_be_stale(moved)) {
       rebuild_contacts();
       lap(timings_.rebuild);
     }

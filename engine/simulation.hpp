@@ -22,6 +22,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -130,6 +131,9 @@ class Simulation {
  private:
   void validate() const;
   void rebuild_contacts();
+  /// Every clump moved to its image inside the periodic box (image counts kept);
+  /// only when one has drifted beyond drift_lo_/drift_hi_, then the list is rebuilt.
+  void wrap_into_box();
   /// Forces at the current state; elapsed is the time since the previous evaluation (what contact springs integrate).
   void compute_forces(double elapsed);
   /// The pair and wall passes of compute_forces, without the sums to elements and clumps.
@@ -167,6 +171,9 @@ class Simulation {
   ContactStore previous_history_;
   CellGrid grid_;
   std::vector<Vec3> position_at_rebuild_;
+  // How far stored clump centres may drift before wrap_into_box (DriftLimits).
+  Vec3 drift_lo_ = Vec3::Constant(-std::numeric_limits<double>::infinity());
+  Vec3 drift_hi_ = Vec3::Constant(std::numeric_limits<double>::infinity());
   std::vector<double> clump_margin_;  // m, per clump: its share of the list's cut-off beyond touching
   std::vector<double> reach_radius_;  // m, per element: radius + margin, the search's input
 

@@ -310,5 +310,59 @@ TEST(Periodic, OneGrainThickSlabSettlesWithoutThrowingGrains) {
   std::printf("final KE %.3e J\n", sim.kinetic_energy());
 }
 
+// Stored positions drift unwrapped, and a pair stores its image shift in a byte
+// per axis. A sphere passing a fixed one along a short periodic axis, 200
+// periods in all, within the skin of it at every pass but never touching:
+// without the wrap back after 32 periods its shift would pass 127 and the
+// search would throw. The wraps come at the same steps for any skin.
+struct LongDrift {
+  Vec3 position, velocity;
+  std::uint64_t rebuilds = 0;
+  int candidate_steps = 0;  // steps with the pair in the list
+};
+
+LongDrift long_drift(double skin) {
+  const double r = 1.0e-4;
+  const double length = 5.0 * r;
+  SimulationParams p = quiet_params(1.0e-6, frictional_contact());
+  p.skin = skin;
+  QuietSimulation q(p);
+  Simulation& sim = q.sim;
+  sim.set_periodic(0, 0.0, length);
+  const TemplateId t = sim.add_template(ClumpTemplate::sphere(r, kDensity));
+  ClumpInit fixed = at(Vec3(0.5 * length, 0.0, 0.0));
+  fixed.fixed = true;
+  sim.add_clump(t, fixed);
+  sim.add_clump(t, at(Vec3(0.0, 2.0 * r + 0.5e-6, 0.0), Vec3(5.0, 0.0, 0.0)));
+  sim.initialize();
+  LongDrift out;
+  for (int k = 0; k < 20000; ++k) {
+    sim.step();
+    out.candidate_steps += !contacts_between(sim, 0, 1).empty();
+    EXPECT_EQ(sim.clumps().velocity[1], Vec3(5.0, 0.0, 0.0)) << "step " << k << ": the spheres must never touch";
+    if (testing::Test::HasFailure()) break;
+  }
+  out.position = sim.clumps().position[1];
+  out.velocity = sim.clumps().velocity[1];
+  out.rebuilds = sim.rebuilds();
+  return out;
+}
+
+TEST(Periodic, LongDriftIsWrappedBackBeforeImageShiftsOverflow) {
+  const double length = 5.0e-4;
+  LongDrift thin, thick;
+  ASSERT_NO_THROW(thin = long_drift(1.0e-6));
+  ASSERT_NO_THROW(thick = long_drift(4.0e-6));
+  std::printf(
+      "long drift: x = %.6e m after 0.1 m of travel (%.0f periods); %llu / %llu rebuilds; pair listed %d steps\n",
+      thin.position.x(), 0.1 / length, static_cast<unsigned long long>(thin.rebuilds),
+      static_cast<unsigned long long>(thick.rebuilds), thin.candidate_steps);
+  EXPECT_GT(thin.position.x(), -33.0 * length);
+  EXPECT_LT(thin.position.x(), 34.0 * length);
+  EXPECT_GT(thin.candidate_steps, 1000) << "the pair should be a candidate at every pass";
+  EXPECT_GT(thin.rebuilds, thick.rebuilds);
+  EXPECT_EQ(thin.position, thick.position) << "the wraps should not depend on the skin";
+}
+
 }  // namespace
 }  // namespace regolith::test
