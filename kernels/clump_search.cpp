@@ -41,20 +41,14 @@ constexpr std::size_t kClumpChunk = 512;
 // every clump instead. Flags them in `oversize` (by position in `bounds`).
 constexpr std::size_t kMaxOversize = 32;
 
-std::size_t flag_oversize(const std::vector<double>& bounds, std::vector<std::uint8_t>& oversize) {
+void flag_oversize(const std::vector<double>& bounds, std::vector<std::uint8_t>& oversize) {
   oversize.assign(bounds.size(), 0);
   const std::size_t most = std::min(kMaxOversize, bounds.size() / 16);
-  if (most == 0) return 0;
+  if (most == 0) return;
   std::vector<double> sorted(bounds);
   std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(most), sorted.end(), std::greater<>());
   const double limit = 1.5 * sorted[most];
-  std::size_t count = 0;
-  for (std::size_t k = 0; k < bounds.size(); ++k)
-    if (bounds[k] > limit) {
-      oversize[k] = 1;
-      ++count;
-    }
-  return count;
+  for (std::size_t k = 0; k < bounds.size(); ++k) oversize[k] = bounds[k] > limit;
 }
 
 // The image shifts s that bring b's stored centre within `reach` of a's:
