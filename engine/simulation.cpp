@@ -235,19 +235,22 @@ void Simulation::check_initial_overlaps() const {
 namespace {
 // A fast clump's margin lasts this many steps at the speed it has at a rebuild,
 constexpr double kMarginSteps = 50.0;
-// up to this many skins. Sixteen rather than two since the clump search keeps
-// a few far-reaching clumps out of its cells (kernels/clump_search.cpp): a grain
-// bouncing or spinning above a settled column no longer forces a rebuild of
-// everything every 20-30 steps (docs/benchmarks.md, twelfth round). More steps
-// than 50 give every moving clump more candidate pairs and cost far more.
+// up to this many skins. Sixteen for clumps of several elements, since the clump
+// search keeps a few far-reaching clumps out of its cells
+// (kernels/clump_search.cpp): a grain bouncing or spinning above a settled
+// column no longer forces a rebuild of everything every 20-30 steps
+// (docs/benchmarks.md, twelfth round). Two for lone spheres, whose search over
+// element cells sizes every cell for the furthest reach. More steps than 50
+// give every moving clump more candidate pairs and cost far more.
 constexpr double kMaxMarginSkins = 16.0;
+constexpr double kMaxMarginSkinsLoneSphere = 2.0;
 }  // namespace
 
 void Simulation::set_clump_margins() {
   // A clump's margin is its share of the cut-off beyond touching: a pair is a
   // candidate while its gap is below the two margins. Half the skin each, or
   // for a fast clump what it covers in kMarginSteps at its present speed (at
-  // most kMaxMarginSkins skins): a few falling or bouncing grains then last as
+  // most kMaxMarginSkins skins, or kMaxMarginSkinsLoneSphere): a few falling or bouncing grains then last as
   // many steps as the rest, and only the pairs around them grow.
   const double base = 0.5 * skin_;
   const double steps_time = kMarginSteps * params_.time_step;
@@ -257,7 +260,8 @@ void Simulation::set_clump_margins() {
     for (ElementId e = clumps_.first_element[c]; e < clumps_.first_element[c] + clumps_.element_count[c]; ++e)
       arm = std::max(arm, (elements_.position[e] - clumps_.position[c]).norm());
     const double speed = clumps_.fixed[c] ? 0.0 : clumps_.velocity[c].norm() + clumps_.angular_velocity[c].norm() * arm;
-    clump_margin_[c] = std::clamp(speed * steps_time, base, kMaxMarginSkins * skin_);
+    const double cap = (clumps_.element_count[c] > 1 ? kMaxMarginSkins : kMaxMarginSkinsLoneSphere) * skin_;
+    clump_margin_[c] = std::clamp(speed * steps_time, base, cap);
   });
   // The search takes the cut-off as radii grown by the margins, and half the
   // neck's reach on either side.

@@ -116,7 +116,8 @@ TEST(SkinInvariance, ThinAndThickSkinGiveBitwiseTheSameRunAcrossAPeriodicAxis) {
 
 // Rebuild schedule. Each clump has a margin, its share of the cut-off beyond
 // touching: half the skin, or for a fast clump what it covers in 50 steps at
-// its speed at the rebuild, at most sixteen skins. The list goes stale when two
+// its speed at the rebuild, at most sixteen skins for a clump of several
+// spheres and two for a lone sphere. The list goes stale when two
 // clumps may have closed their gap by their two margins, i.e. when the two
 // largest (displacement - margin) sum to zero or more.
 struct MoverRun {
@@ -130,14 +131,18 @@ constexpr double kSkin = 1.0e-6;
 constexpr double kStep = 1.0e-7;
 
 // Spheres of radius r on a row along x, 10 r apart, moving along x at `speeds`
-// (no gravity, no walls).
-MoverRun run_movers(const std::vector<double>& speeds, std::size_t steps) {
+// (no gravity, no walls); with `pairs`, clumps of two such spheres side by side
+// along y instead.
+MoverRun run_movers(const std::vector<double>& speeds, std::size_t steps, bool pairs = false) {
   SimulationParams p = quiet_params(kStep, table3_contact());
   p.skin = kSkin;
   QuietSimulation q(p);
   Simulation& sim = q.sim;
   const double r = 3.0e-5;
-  const TemplateId ball = sim.add_template(ClumpTemplate::sphere(r, kDensity));
+  const std::array<Vec3, 2> centres{Vec3(0.0, -0.6 * r, 0.0), Vec3(0.0, 0.6 * r, 0.0)};
+  const std::array<double, 2> radii{r, r};
+  const TemplateId ball = sim.add_template(pairs ? ClumpTemplate::from_spheres(centres, radii, kDensity)
+                                                 : ClumpTemplate::sphere(r, kDensity));
   for (std::size_t k = 0; k < speeds.size(); ++k)
     sim.add_clump(ball, at(Vec3(10.0 * r * static_cast<double>(k), 0.0, 0.0), Vec3(speeds[k], 0.0, 0.0)));
   sim.initialize();
@@ -146,9 +151,11 @@ MoverRun run_movers(const std::vector<double>& speeds, std::size_t steps) {
   for (std::size_t s = 0; s < steps; ++s) {
     sim.step();
     const auto& x = sim.elements().position;
+    const auto& owner = sim.elements().owner;
     for (ElementId a = 0; a < x.size(); ++a)
       for (ElementId b = a + 1; b < x.size(); ++b)
-        if ((x[a] - x[b]).norm() < 2.0 * r && contacts_between(sim, a, b).empty()) out.always_listed = false;
+        if (owner[a] != owner[b] && (x[a] - x[b]).norm() < 2.0 * r && contacts_between(sim, a, b).empty())
+          out.always_listed = false;
   }
   out.rebuilds = sim.rebuilds();
   out.travel = std::abs(sim.clumps().position[0].x() - x0);
@@ -159,9 +166,9 @@ MoverRun run_movers(const std::vector<double>& speeds, std::size_t steps) {
 // One sphere moves among resting ones, whose margins are half the skin: the
 // list lasts until it has moved its own margin plus theirs. It moves less than
 // 200 um, so it does not reach the next sphere (gap 240 um).
-void expect_lone_mover_interval(double speed, double margin) {
+void expect_lone_mover_interval(double speed, double margin, bool pairs = false) {
   const auto steps = static_cast<std::size_t>(200e-6 / (speed * kStep));
-  const MoverRun run = run_movers({speed, 0.0, 0.0}, steps);
+  const MoverRun run = run_movers({speed, 0.0, 0.0}, steps, pairs);
   const double per_rebuild = margin + 0.5 * kSkin;
   std::printf("speed %.2f m/s: travel %.3g um, %llu rebuilds after the first, %.3g expected\n", speed, run.travel * 1e6,
               static_cast<unsigned long long>(run.rebuilds - 1), run.travel / per_rebuild);
@@ -176,9 +183,10 @@ TEST(RebuildSchedule, ASlowLoneMoverRebuildsOncePerSkinOfTravel) {
 }
 
 TEST(RebuildSchedule, AFastLoneMoverGetsTheMarginItCoversInFiftySteps) {
-  expect_lone_mover_interval(0.3, 50.0 * kStep * 0.3);  // 1.5 um
-  expect_lone_mover_interval(1.0, 50.0 * kStep * 1.0);  // 5 um
-  expect_lone_mover_interval(4.0, 16.0 * kSkin);        // 20 um, capped at sixteen skins
+  expect_lone_mover_interval(0.3, 50.0 * kStep * 0.3);        // 1.5 um
+  expect_lone_mover_interval(1.0, 2.0 * kSkin);               // 5 um, capped at two skins for a lone sphere
+  expect_lone_mover_interval(1.0, 50.0 * kStep * 1.0, true);  // 5 um for a clump of two spheres
+  expect_lone_mover_interval(4.0, 16.0 * kSkin, true);        // 20 um, capped at sixteen skins for a clump
 }
 
 TEST(RebuildSchedule, TwoMoversHeadOnStayListedAndMeet) {
