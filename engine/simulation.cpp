@@ -250,8 +250,9 @@ void Simulation::set_clump_margins() {
   // A clump's margin is its share of the cut-off beyond touching: a pair is a
   // candidate while its gap is below the two margins. Half the skin each, or
   // for a fast clump what it covers in kMarginSteps at its present speed (at
-  // most kMaxMarginSkins skins, or kMaxMarginSkinsLoneSphere): a few falling or bouncing grains then last as
-  // many steps as the rest, and only the pairs around them grow.
+  // most kMaxMarginSkins skins, kMaxMarginSkinsLoneSphere for a lone sphere):
+  // a few falling or bouncing grains then last as many steps as the rest, and
+  // only the pairs around them grow.
   const double base = 0.5 * skin_;
   const double steps_time = kMarginSteps * params_.time_step;
   clump_margin_.resize(clumps_.size());

@@ -80,7 +80,8 @@ void Simulation::restore_dynamic_state(DynamicState s) {
   reach_radius_.clear();  // only the rebuild reads it
   contacts_ = std::move(s.contacts);
   const bool pairs_fit =
-      contacts_.second.size() == contacts_.size() && contacts_.row_start.back() == contacts_.size() &&
+      contacts_.second.size() == contacts_.size() && contacts_.row_start.size() == ne + 1 &&
+      contacts_.row_start.back() == contacts_.size() &&
       std::all_of(contacts_.second.begin(), contacts_.second.end(), [ne](ElementId j) { return j < ne; });
   if (!pairs_fit) throw SetupError("restore_dynamic_state: the contact list names elements this system does not have");
   // The column index is derived from the pairs: rebuilt here, whatever the state
