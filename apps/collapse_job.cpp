@@ -54,9 +54,11 @@ class CollapseProgress {
         st.kinetic_energy, st.energy_ratio, left);
     if (timing_) {
       const StepTimings t = sim_.step_timings() - last_timings_;
-      std::fprintf(stderr, "  [%s] timing %llu steps: %s\n", label_.c_str(), static_cast<unsigned long long>(t.steps),
-                   timing_text(t).c_str());
+      std::fprintf(stderr, "  [%s] timing %llu steps: %s  rebuilds %llu  candidate pairs %zu\n", label_.c_str(),
+                   static_cast<unsigned long long>(t.steps), timing_text(t).c_str(),
+                   static_cast<unsigned long long>(sim_.rebuilds() - last_rebuilds_), sim_.contacts().size());
       last_timings_ = sim_.step_timings();
+      last_rebuilds_ = sim_.rebuilds();
     }
   }
 
@@ -69,6 +71,7 @@ class CollapseProgress {
   bool quiet_;
   bool timing_;
   StepTimings last_timings_;
+  std::uint64_t last_rebuilds_ = sim_.rebuilds();
   Clock::time_point last_ = Clock::now();
   std::uint64_t last_steps_ = 0;
 };

@@ -16,17 +16,22 @@ namespace regolith {
 namespace {
 
 // Derives each clump's element range from the owners; false if some clump's
-// elements are not contiguous.
+// elements are not contiguous, or a clump's come before those of a clump of
+// lower id (then "a later clump" and "a clump of higher id" would differ).
 bool clump_ranges(std::span<const ClumpId> owner, std::size_t clumps, CellGrid& grid) {
   grid.clump_first.assign(clumps, 0);
   grid.clump_count.assign(clumps, 0);
+  ClumpId last_started = 0;
   for (std::size_t e = 0; e < owner.size(); ++e) {
     const ClumpId o = owner[e];
     if (o >= clumps) return false;
-    if (grid.clump_count[o] == 0)
+    if (grid.clump_count[o] == 0) {
+      if (e > 0 && o < last_started) return false;
       grid.clump_first[o] = static_cast<ElementId>(e);
-    else if (grid.clump_first[o] + grid.clump_count[o] != e)
+      last_started = o;
+    } else if (grid.clump_first[o] + grid.clump_count[o] != e) {
       return false;
+    }
     ++grid.clump_count[o];
   }
   return true;
@@ -119,8 +124,10 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
   CellBins& bins = grid.clump_bins;
   bin_elements(NeighborInput{centres, bounds, binned_id, in.clump_image}, box, 2.0 * max_bound + skin, bins);
 
-  // The clumps near each clump, both ways round, with the image shift that
-  // brings the nearby one's stored positions next to this one's.
+  // The later clumps near each clump (higher id, so elements of higher id:
+  // rows hold only j > i), with the image shift that brings the nearby one's
+  // stored positions next to this one's. A cell holds its clumps in id order,
+  // so each cell's scan starts past this clump's id.
   const std::size_t binned = binned_id.size();
   const std::size_t clump_chunks = (binned + kClumpChunk - 1) / kClumpChunk;
   std::vector<std::vector<CellGrid::Near>> near(clump_chunks);
@@ -134,9 +141,12 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
       const std::size_t before = near[chunk].size();
       for_each_cell_within(bins, box, bins.cell_of[k], xa, bounds[k] + max_bound + skin, steps,
                            [&](std::size_t id, const Image& shift, const Vec3& image_shift) {
-                             for (std::size_t s = bins.cell_start[id]; s < bins.cell_start[id + 1]; ++s) {
+                             const auto cell_begin = bins.sorted_owner.begin() + bins.cell_start[id];
+                             const auto cell_end = bins.sorted_owner.begin() + bins.cell_start[id + 1];
+                             for (auto s = static_cast<std::size_t>(std::upper_bound(cell_begin, cell_end, a) -
+                                                                    bins.sorted_owner.begin());
+                                  s < bins.cell_start[id + 1]; ++s) {
                                const ClumpId b = bins.sorted_owner[s];
-                               if (b == a) continue;
                                const double reach = bounds[k] + bins.sorted_radius[s] + skin;
                                if ((bins.sorted_position[s] + image_shift - xa).squaredNorm() >= reach * reach)
                                  continue;
@@ -146,9 +156,9 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
       grid.near_start[a + 1] = static_cast<std::uint32_t>(near[chunk].size() - before);
     }
   });
-  // The oversize clumps against every clump, both ways round (an oversize pair
-  // from each side's own pass); a clump's entries from here follow those from
-  // the cells.
+  // The oversize clumps against every other clump, each pair entered at the
+  // lower id (a pair of two oversize clumps from the lower one's pass); a
+  // clump's entries from here follow those from the cells.
   std::vector<std::uint32_t> from_cells(grid.near_start.begin() + 1, grid.near_start.end());
   std::vector<std::pair<ClumpId, CellGrid::Near>> extra;
   for (std::size_t k = 0; k < grid.clump_id.size(); ++k) {
@@ -157,10 +167,13 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
     for (std::size_t m = 0; m < grid.clump_id.size(); ++m) {
       const ClumpId b = grid.clump_id[m];
       if (b == a) continue;
+      if (oversize[m] && b < a) continue;
       for_each_image_within(box, grid.clump_centre[a], grid.clump_centre[b], all_bounds[k] + all_bounds[m] + skin,
                             [&](const Image& s) {
-                              extra.push_back({a, {b, s}});
-                              if (!oversize[m]) extra.push_back({b, {a, Image(-s)}});
+                              if (a < b)
+                                extra.push_back({a, {b, s}});
+                              else
+                                extra.push_back({b, {a, Image(-s)}});
                             });
     }
   }
@@ -198,12 +211,11 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
       for (std::uint32_t q = grid.near_start[a]; q < grid.near_start[a + 1]; ++q) {
         const auto [b, shift] = grid.near[q];
         const ElementId last = grid.clump_first[b] + grid.clump_count[b];
-        if (last <= i + 1) continue;  // only j > i
         const Vec3 offset = box.offset(shift);
         const double bound_reach = radius_i + grid.clump_bound[b] + skin;
         if ((grid.clump_centre[b] + offset - xi).squaredNorm() >= bound_reach * bound_reach) continue;
         const Image key = shift - in.clump_image[b] + in.clump_image[a];
-        for (ElementId j = std::max<ElementId>(grid.clump_first[b], static_cast<ElementId>(i + 1)); j < last; ++j) {
+        for (ElementId j = grid.clump_first[b]; j < last; ++j) {
           const double reach = radius_i + in.radius[j] + skin;
           if ((in.position[j] + offset - xi).squaredNorm() >= reach * reach) continue;
           out.push_back({j, key, shift});
