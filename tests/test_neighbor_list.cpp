@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <map>
@@ -193,6 +194,18 @@ TEST(NeighborList, ClumpsWithScatteredElementIdsFallBackToElementSearch) {
   for (std::size_t e = 2; e < c.owner.size(); ++e)
     scattered |= c.owner[e] == c.owner[e - 2] && c.owner[e - 1] != c.owner[e];
   ASSERT_TRUE(scattered);
+  const CellGrid grid = expect_matches_brute_force(c);
+  EXPECT_TRUE(grid.near.empty());
+}
+
+TEST(NeighborList, ClumpsOutOfIdOrderFallBackToElementSearch) {
+  // Contiguous clumps numbered from the last to the first: the clump search
+  // keeps only clumps of higher id as neighbours, which is right only where
+  // higher ids hold higher element ids.
+  Cloud c = make_cloud(600, 13, 1.2e-3, 4, 10);
+  const ClumpId last = c.owner.back();
+  for (ClumpId& o : c.owner) o = last - o;
+  std::reverse(c.clump_image.begin(), c.clump_image.end());
   const CellGrid grid = expect_matches_brute_force(c);
   EXPECT_TRUE(grid.near.empty());
 }
