@@ -38,15 +38,9 @@ inline bool key_less(ElementId a_second, const Image& a_key, ElementId b_second,
   return false;
 }
 
-/// Rows hold a few candidates each: insertion sort. The keys are distinct, so
-/// the order is the one any sort gives.
 inline void sort_row(std::vector<Candidate>& out, std::size_t row_begin) {
-  for (std::size_t k = row_begin + 1; k < out.size(); ++k) {
-    const Candidate c = out[k];
-    std::size_t m = k;
-    for (; m > row_begin && key_less(c.second, c.key, out[m - 1].second, out[m - 1].key); --m) out[m] = out[m - 1];
-    out[m] = c;
-  }
+  std::sort(out.begin() + static_cast<std::ptrdiff_t>(row_begin), out.end(),
+            [](const Candidate& a, const Candidate& b) { return key_less(a.second, a.key, b.second, b.key); });
 }
 
 /// One neighbour-cell offset along one axis, as seen from one point.

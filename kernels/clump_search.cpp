@@ -26,7 +26,7 @@ bool clump_ranges(std::span<const ClumpId> owner, std::size_t clumps, CellGrid& 
     const ClumpId o = owner[e];
     if (o >= clumps) return false;
     if (grid.clump_count[o] == 0) {
-      if (e > 0 && o < last_started) return false;
+      if (o < last_started) return false;
       grid.clump_first[o] = static_cast<ElementId>(e);
       last_started = o;
     } else if (grid.clump_first[o] + grid.clump_count[o] != e) {
