@@ -17,9 +17,13 @@ struct ClumpStore {
   std::vector<Vec3> angular_velocity;  // world frame, rad/s
   std::vector<double> mass;            // kg
   std::vector<Vec3> inertia;           // principal moments, kg m^2
-  std::vector<Vec3> force;             // N, excluding gravity
-  std::vector<Vec3> torque;            // about the centre of mass, N m
-  std::vector<std::uint8_t> fixed;     // 1: never moves
+  /// Their reciprocals, 1/(kg m^2): the rotation of a body with unequal moments
+  /// multiplies by them instead of dividing by the moments several times a step
+  /// (the divider bounded kick_drift_place; docs/benchmarks.md, fourteenth round).
+  std::vector<Vec3> inverse_inertia;
+  std::vector<Vec3> force;          // N, excluding gravity
+  std::vector<Vec3> torque;         // about the centre of mass, N m
+  std::vector<std::uint8_t> fixed;  // 1: never moves
   std::vector<TemplateId> shape;
   std::vector<ElementId> first_element;
   std::vector<std::uint32_t> element_count;
@@ -29,8 +33,8 @@ struct ClumpStore {
   std::size_t size() const { return position.size(); }
   /// Gives back the slack of growing clump by clump, once set-up is done.
   void shrink_to_fit() {
-    shrink_each(position, orientation, velocity, angular_velocity, mass, inertia, force, torque, fixed, shape,
-                first_element, element_count, image);
+    shrink_each(position, orientation, velocity, angular_velocity, mass, inertia, inverse_inertia, force, torque, fixed,
+                shape, first_element, element_count, image);
   }
 };
 

@@ -21,8 +21,8 @@ constexpr std::size_t kRotationLanes = 4;
 /// iteration, each waiting on the last) are independent, so the core overlaps
 /// them instead of waiting on one.
 void rotate_free_lanes(std::size_t lanes, std::array<Quat*, kRotationLanes> orientation,
-                       std::array<Vec3, kRotationLanes>& body_l, const std::array<Vec3, kRotationLanes>& inertia,
-                       double dt) {
+                       std::array<Vec3, kRotationLanes>& body_l,
+                       const std::array<Vec3, kRotationLanes>& inverse_inertia, double dt) {
   // Implicit midpoint: l1 = l0 + dt * (m x I^-1 m), m = (l0 + l1) / 2, by fixed
   // point iteration (a contraction for |omega| dt << 1, as in any stable DEM step).
   std::array<Vec3, kRotationLanes> l0, l1;
@@ -42,7 +42,7 @@ void rotate_free_lanes(std::size_t lanes, std::array<Quat*, kRotationLanes> orie
     for (std::size_t k = 0; k < lanes; ++k) {
       if (!iterating[k]) continue;
       const Vec3 mid = 0.5 * (l0[k] + l1[k]);
-      const Vec3 next = l0[k] + dt * mid.cross(mid.cwiseQuotient(inertia[k]));
+      const Vec3 next = l0[k] + dt * mid.cross(mid.cwiseProduct(inverse_inertia[k]));
       const double change2 = (next - l1[k]).squaredNorm();
       l1[k] = next;
       iterating[k] = !(change2 <= tolerance2[k]);  // NaN iterates on, as one body does
@@ -52,16 +52,16 @@ void rotate_free_lanes(std::size_t lanes, std::array<Quat*, kRotationLanes> orie
   for (std::size_t k = 0; k < lanes; ++k) {
     if (l0_norm2[k] == 0.0) continue;
     const Vec3 mid = 0.5 * (l0[k] + l1[k]);
-    *orientation[k] = cayley_step(*orientation[k], mid.cwiseQuotient(inertia[k]), dt);
+    *orientation[k] = cayley_step(*orientation[k], mid.cwiseProduct(inverse_inertia[k]), dt);
     body_l[k] = l1[k];
   }
 }
 
 }  // namespace
 
-void rotate_free(Quat& orientation, Vec3& body_l, const Vec3& inertia, double dt) {
+void rotate_free(Quat& orientation, Vec3& body_l, const Vec3& inverse_inertia, double dt) {
   std::array<Vec3, kRotationLanes> l{body_l};
-  rotate_free_lanes(1, {&orientation}, l, {inertia}, dt);
+  rotate_free_lanes(1, {&orientation}, l, {inverse_inertia}, dt);
   body_l = l[0];
 }
 
@@ -99,7 +99,7 @@ ListStaleness kick_drift_place(const Executor& exec, ClumpStore& clumps, Element
         ListStaleness out{};
         std::array<std::size_t, kRotationLanes> rotating{};
         std::array<Quat*, kRotationLanes> orientation{};
-        std::array<Vec3, kRotationLanes> body_l, inertia;
+        std::array<Vec3, kRotationLanes> body_l, inverse_inertia;
         std::size_t lanes = 0;
         for (std::size_t c = begin; c < end; ++c) {
           if (clumps.fixed[c] || isotropic(clumps.inertia[c])) {
@@ -110,15 +110,15 @@ ListStaleness kick_drift_place(const Executor& exec, ClumpStore& clumps, Element
           const Mat3 r0 = kick_and_move_clump(clumps, c, gravity, h, dt);
           rotating[lanes] = c;
           orientation[lanes] = &clumps.orientation[c];
-          inertia[lanes] = clumps.inertia[c];
-          body_l[lanes] = body_angular_momentum(r0, inertia[lanes], clumps.angular_velocity[c]);
+          inverse_inertia[lanes] = clumps.inverse_inertia[c];
+          body_l[lanes] = body_angular_momentum(r0, clumps.inertia[c], clumps.angular_velocity[c]);
           ++lanes;
         }
-        rotate_free_lanes(lanes, orientation, body_l, inertia, dt);
+        rotate_free_lanes(lanes, orientation, body_l, inverse_inertia, dt);
         for (std::size_t k = 0; k < lanes; ++k) {
           const std::size_t c = rotating[k];
           const Mat3 r1 = clumps.orientation[c].toRotationMatrix();
-          clumps.angular_velocity[c] = world_angular_velocity(r1, inertia[k], body_l[k]);
+          clumps.angular_velocity[c] = world_angular_velocity(r1, inverse_inertia[k], body_l[k]);
           out = ListStaleness::merge(out, staleness(c, place_clump_elements(clumps, c, r1, elements, reference)));
         }
         return out;

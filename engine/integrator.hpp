@@ -22,13 +22,26 @@ namespace regolith {
 /// world-frame angular velocity needs no rotation to and from the body frame.
 inline bool isotropic(const Vec3& inertia) { return inertia.x() == inertia.z(); }
 
+/// (w, x, y, z) normalised by one reciprocal square root and four products
+/// rather than four divisions.
+inline Quat unit_quaternion(double w, double x, double y, double z) {
+  const double scale = 1.0 / std::sqrt(w * w + x * x + y * y + z * z);
+  return Quat(w * scale, x * scale, y * scale, z * scale);
+}
+
 /// The body rotated by the Cayley map of body_omega * dt (the rotation the
 /// midpoint rule implies: angle 2 atan(|w| dt / 2) about w).
 inline Quat cayley_step(const Quat& orientation, const Vec3& body_omega, double dt) {
   // The rotation by 2 atan(|w| dt / 2) about w: its quaternion is (1, w dt / 2)
   // normalised, no trigonometry needed.
-  const Vec3 v = 0.5 * dt * body_omega;
-  return (orientation * Quat(1.0, v.x(), v.y(), v.z())).normalized();
+  // Written out in scalars, as cayley_step_world.
+  const Quat& q = orientation;
+  const double hx = 0.5 * dt * body_omega.x(), hy = 0.5 * dt * body_omega.y(), hz = 0.5 * dt * body_omega.z();
+  const double w = q.w() - (q.x() * hx + q.y() * hy + q.z() * hz);
+  const double x = q.x() + q.w() * hx + (q.y() * hz - q.z() * hy);
+  const double y = q.y() + q.w() * hy + (q.z() * hx - q.x() * hz);
+  const double z = q.z() + q.w() * hz + (q.x() * hy - q.y() * hx);
+  return unit_quaternion(w, x, y, z);
 }
 
 /// The same rotation for a world-frame angular velocity, applied from the left:
@@ -42,30 +55,31 @@ inline Quat cayley_step_world(const Quat& q, const Vec3& omega, double dt) {
   const double x = q.x() + hx * q.w() + (hy * q.z() - hz * q.y());
   const double y = q.y() + hy * q.w() + (hz * q.x() - hx * q.z());
   const double z = q.z() + hz * q.w() + (hx * q.y() - hy * q.x());
-  const double scale = 1.0 / std::sqrt(w * w + x * x + y * y + z * z);
-  return Quat(w * scale, x * scale, y * scale, z * scale);
+  return unit_quaternion(w, x, y, z);
 }
 
-/// Torque-free rotation over dt: updates q and the body-frame angular momentum.
-void rotate_free(Quat& orientation, Vec3& body_angular_momentum, const Vec3& inertia, double dt);
+/// Torque-free rotation over dt: updates q and the body-frame angular momentum,
+/// given the reciprocals of the principal moments.
+void rotate_free(Quat& orientation, Vec3& body_angular_momentum, const Vec3& inverse_inertia, double dt);
 
 /// A body's angular momentum in its principal frame, I R^T omega, given r = R(q).
 inline Vec3 body_angular_momentum(const Mat3& r, const Vec3& inertia, const Vec3& omega) {
   return inertia.cwiseProduct(r.transpose() * omega);
 }
 
-/// The world-frame angular velocity R I^-1 L of a body-frame angular momentum.
-inline Vec3 world_angular_velocity(const Mat3& r, const Vec3& inertia, const Vec3& body_l) {
-  return r * body_l.cwiseQuotient(inertia);
+/// The world-frame angular velocity R I^-1 L of a body-frame angular momentum,
+/// given I^-1, the reciprocals of the principal moments.
+inline Vec3 world_angular_velocity(const Mat3& r, const Vec3& inverse_inertia, const Vec3& body_l) {
+  return r * body_l.cwiseProduct(inverse_inertia);
 }
 
 /// The angular half kick of a body with unequal principal moments, given
 /// r = R(q): L += T h, returned as the new world-frame angular velocity. As
 /// omega += J^-1 T h with J^-1 = R I^-1 R^T: two rotations of a vector instead
 /// of four for taking omega to L and back.
-inline Vec3 kicked_angular_velocity(const Mat3& r, const Vec3& inertia, const Vec3& omega, const Vec3& torque,
+inline Vec3 kicked_angular_velocity(const Mat3& r, const Vec3& inverse_inertia, const Vec3& omega, const Vec3& torque,
                                     double h) {
-  return omega + world_angular_velocity(r, inertia, r.transpose() * (torque * h));
+  return omega + world_angular_velocity(r, inverse_inertia, r.transpose() * (torque * h));
 }
 
 /// One clump's half kick: v += (F/m + g) h, L += T h (nothing for a fixed clump).
@@ -77,8 +91,9 @@ inline void half_kick_clump(ClumpStore& clumps, std::size_t c, const Vec3& gravi
     clumps.angular_velocity[c] += clumps.torque[c] * (h / inertia.x());
     return;
   }
-  clumps.angular_velocity[c] = kicked_angular_velocity(clumps.orientation[c].toRotationMatrix(), inertia,
-                                                       clumps.angular_velocity[c], clumps.torque[c], h);
+  clumps.angular_velocity[c] =
+      kicked_angular_velocity(clumps.orientation[c].toRotationMatrix(), clumps.inverse_inertia[c],
+                              clumps.angular_velocity[c], clumps.torque[c], h);
 }
 
 /// The free rotation over dt of a body with unequal principal moments, given
@@ -86,9 +101,9 @@ inline void half_kick_clump(ClumpStore& clumps, std::size_t c, const Vec3& gravi
 inline Mat3 drift_rotation(ClumpStore& clumps, std::size_t c, const Mat3& r0, double dt) {
   const Vec3& inertia = clumps.inertia[c];
   Vec3 body_l = body_angular_momentum(r0, inertia, clumps.angular_velocity[c]);
-  rotate_free(clumps.orientation[c], body_l, inertia, dt);
+  rotate_free(clumps.orientation[c], body_l, clumps.inverse_inertia[c], dt);
   const Mat3 r1 = clumps.orientation[c].toRotationMatrix();
-  clumps.angular_velocity[c] = world_angular_velocity(r1, inertia, body_l);
+  clumps.angular_velocity[c] = world_angular_velocity(r1, clumps.inverse_inertia[c], body_l);
   return r1;
 }
 
@@ -142,7 +157,7 @@ inline Mat3 kick_and_move_clump(ClumpStore& clumps, std::size_t c, const Vec3& g
   clumps.velocity[c] += (clumps.force[c] / clumps.mass[c] + gravity) * h;
   const Mat3 r0 = clumps.orientation[c].toRotationMatrix();
   clumps.angular_velocity[c] =
-      kicked_angular_velocity(r0, clumps.inertia[c], clumps.angular_velocity[c], clumps.torque[c], h);
+      kicked_angular_velocity(r0, clumps.inverse_inertia[c], clumps.angular_velocity[c], clumps.torque[c], h);
   clumps.position[c] += clumps.velocity[c] * dt;
   return r0;
 }

@@ -23,6 +23,11 @@ void require(bool ok, const char* what) {
   if (!ok) throw SetupError(what);
 }
 
+/// The element sums' destination, or none (an empty span) when they are not kept.
+std::span<Vec3> element_sums(bool keep, std::vector<Vec3>& sums) {
+  return keep ? std::span<Vec3>(sums) : std::span<Vec3>();
+}
+
 std::string num(double v) {
   std::ostringstream s;
   s << v;
@@ -57,6 +62,7 @@ ClumpId Simulation::add_clump(TemplateId shape, const ClumpInit& init) {
   clumps_.angular_velocity.push_back(init.fixed ? Vec3::Zero() : init.angular_velocity);
   clumps_.mass.push_back(t.mass);
   clumps_.inertia.push_back(t.inertia);
+  clumps_.inverse_inertia.push_back(t.inertia.cwiseInverse());
   clumps_.force.push_back(Vec3::Zero());
   clumps_.torque.push_back(Vec3::Zero());
   clumps_.fixed.push_back(init.fixed ? 1 : 0);
@@ -345,7 +351,7 @@ void Simulation::compute_forces(double elapsed) {
 }
 
 template <class Model>
-bool Simulation::finish_step(double dt) {
+bool Simulation::finish_step(double dt, bool keep_element_sums) {
   // Only for the model this simulation runs.
   if (model_->wall_pass != &wall_force_pass<Model>) return false;
   const BodyView body = body_view();
@@ -354,8 +360,9 @@ bool Simulation::finish_step(double dt) {
   const Vec3 gravity = params_.gravity;
   reduce_to_clumps_fused(
       exec_, contacts_, wall_forces(), elements_.position, clumps_.position,
-      ClumpRanges{clumps_.first_element, clumps_.element_count}, elements_.force, elements_.torque, clumps_.force,
-      clumps_.torque, [&](std::size_t c) { half_kick_clump(clumps_, c, gravity, 0.5 * dt); },
+      ClumpRanges{clumps_.first_element, clumps_.element_count}, element_sums(keep_element_sums, elements_.force),
+      element_sums(keep_element_sums, elements_.torque), clumps_.force, clumps_.torque,
+      [&](std::size_t c) { half_kick_clump(clumps_, c, gravity, 0.5 * dt); },
       [&](std::size_t e, Vec3& f, Vec3& t) {
         // The wall pass in place: element e against each active wall it has a
         // slot for, the slot written as wall_force_pass would, and added in
@@ -408,13 +415,19 @@ void Simulation::step(std::size_t count) {
     // Wall contacts, sums to elements and clumps and the closing half kick in
     // one pass over clumps for the built-in models; otherwise the wall passes,
     // then the sums and the kick.
-    const bool fused = finish_step<LinearSpringDashpot>(dt) || finish_step<LinearWithTerms<true, false>>(dt) ||
-                       finish_step<LinearWithTerms<false, true>>(dt) || finish_step<LinearWithTerms<true, true>>(dt);
+    // Element sums are written on the call's last step only: the clump sums
+    // take them from registers, and only a caller reads them.
+    const bool keep_sums = k + 1 == count;
+    const bool fused = finish_step<LinearSpringDashpot>(dt, keep_sums) ||
+                       finish_step<LinearWithTerms<true, false>>(dt, keep_sums) ||
+                       finish_step<LinearWithTerms<false, true>>(dt, keep_sums) ||
+                       finish_step<LinearWithTerms<true, true>>(dt, keep_sums);
     if (!fused) {
       wall_passes(body_view(), dt);
       reduce_to_clumps_fused(exec_, contacts_, wall_forces(), elements_.position, clumps_.position,
-                             ClumpRanges{clumps_.first_element, clumps_.element_count}, elements_.force,
-                             elements_.torque, clumps_.force, clumps_.torque,
+                             ClumpRanges{clumps_.first_element, clumps_.element_count},
+                             element_sums(keep_sums, elements_.force), element_sums(keep_sums, elements_.torque),
+                             clumps_.force, clumps_.torque,
                              [&](std::size_t c) { half_kick_clump(clumps_, c, gravity, 0.5 * dt); });
     }
     ++steps_;

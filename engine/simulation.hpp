@@ -33,8 +33,9 @@ namespace regolith {
 /// inputs (a different order of sums, different rounding); caches of results
 /// key on it, so that they never mix runs of two revisions. Since revision 6
 /// (positions no longer wrapped at rebuilds) the rebuild schedule is not such a
-/// change.
-inline constexpr int kResultsRevision = 6;
+/// change. Revision 7: bodies with unequal moments rotate by products with the
+/// reciprocals of their moments instead of quotients by them.
+inline constexpr int kResultsRevision = 7;
 
 struct ListStaleness;
 
@@ -107,6 +108,8 @@ class Simulation {
   /// Wall time spent in step() so far, by part (not restored with a state).
   const StepTimings& step_timings() const { return timings_; }
   const ClumpStore& clumps() const { return clumps_; }
+  /// Element forces and torques are those of the last step of the last step()
+  /// call: the steps before it skip writing them (nothing in a step reads them).
   const ElementStore& elements() const { return elements_; }
   const ContactStore& contacts() const { return contacts_; }
   const std::vector<ClumpTemplate>& templates() const { return templates_; }
@@ -146,9 +149,10 @@ class Simulation {
   void build_wall_slots();
   /// The end of a step for contact model Model (false, doing nothing, if that is
   /// not this simulation's model): wall contacts, sums to elements and clumps and
-  /// the closing half kick in one pass over clumps.
+  /// the closing half kick in one pass over clumps; the element sums are kept
+  /// (written to elements_) only if keep_element_sums.
   template <class Model>
-  bool finish_step(double dt);
+  bool finish_step(double dt, bool keep_element_sums);
   void check_initial_overlaps() const;
   BodyView body_view() const;
   /// The wall pass of this simulation's model over every slot of an active wall.

@@ -108,6 +108,9 @@ void reduce_to_clumps(const Executor& exec, std::span<const Vec3> element_positi
 /// each clump once its force and torque are known (e.g. the closing half kick).
 /// element_walls(e, f, t), if given, adds element e's wall contacts to f and t in
 /// wall order instead of reading the wall slots (the wall pass done in place).
+/// element_force and element_torque receive each element's sums unless they are
+/// empty: the clump sums do not read them back, so a step whose element sums
+/// nobody will read skips writing them.
 template <class After, class ElementWalls = std::nullptr_t>
 void reduce_to_clumps_fused(const Executor& exec, const ContactStore& contacts, const WallForces& walls,
                             std::span<const Vec3> element_position, std::span<const Vec3> clump_position,
@@ -116,6 +119,7 @@ void reduce_to_clumps_fused(const Executor& exec, const ContactStore& contacts, 
                             ElementWalls&& element_walls = nullptr) {
   // Sub-ranges of 256 clumps: a case of a few thousand clumps gives each thread
   // several, so one slow sub-range does not leave the other thread waiting.
+  const bool keep_element_sums = !element_force.empty();
   exec.for_range(clump_force.size(), 256, [&](std::size_t begin, std::size_t end) {
     // Elements are summed in blocks of consecutive ids, across clumps (spheres
     // are clumps of one), each block holding the elements up to the range's last.
@@ -139,8 +143,10 @@ void reduce_to_clumps_fused(const Executor& exec, const ContactStore& contacts, 
         } else {
           element_walls(std::size_t{e}, fe[k], te[k]);
         }
-        element_force[e] = fe[k];
-        element_torque[e] = te[k];
+        if (keep_element_sums) {
+          element_force[e] = fe[k];
+          element_torque[e] = te[k];
+        }
         f += fe[k];
         t += (element_position[e] - clump_position[c]).cross(fe[k]) + te[k];
       }

@@ -17,7 +17,7 @@ namespace regolith::test {
 namespace {
 
 struct Snapshot {
-  std::vector<Vec3> position, velocity, angular_velocity;
+  std::vector<Vec3> position, velocity, angular_velocity, element_force, element_torque;
   std::vector<Quat> orientation;
   std::vector<Image> image;
   std::size_t elements = 0;
@@ -29,7 +29,8 @@ struct Snapshot {
   MemoryUse memory;
 };
 
-Snapshot run(int threads, int steps) {
+/// `steps` steps in calls of step(chunk).
+Snapshot run(int threads, int steps, int chunk = 100) {
   SimulationParams p = quiet_params(1.0e-6, table3_contact());
   p.gravity = Vec3(0.0, 0.0, -9.81);
   p.threads = threads;
@@ -108,8 +109,8 @@ Snapshot run(int threads, int steps) {
       }
   sim.initialize();
   Snapshot s;
-  for (int k = 0; k < steps; k += 100) {
-    sim.step(100);
+  for (int k = 0; k < steps; k += chunk) {
+    sim.step(static_cast<std::size_t>(chunk));
     s.max_touching = std::max(s.max_touching, sim.touching_pairs());
   }
   const ClumpStore& c = sim.clumps();
@@ -118,6 +119,8 @@ Snapshot run(int threads, int steps) {
   s.angular_velocity = c.angular_velocity;
   s.orientation = c.orientation;
   s.image = c.image;
+  s.element_force = sim.elements().force;
+  s.element_torque = sim.elements().torque;
   s.elements = sim.elements().size();
   s.candidate_pairs = sim.contacts().size();
   s.touching = sim.touching_pairs();
@@ -149,6 +152,8 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
   EXPECT_TRUE(bitwise_equal(one.angular_velocity, two.angular_velocity));
   EXPECT_TRUE(bitwise_equal(one.orientation, two.orientation));
   EXPECT_TRUE(bitwise_equal(one.image, two.image));
+  EXPECT_TRUE(bitwise_equal(one.element_force, two.element_force));
+  EXPECT_TRUE(bitwise_equal(one.element_torque, two.element_torque));
   EXPECT_EQ(one.candidate_pairs, two.candidate_pairs);
   EXPECT_EQ(one.touching, two.touching);
   EXPECT_EQ(one.rebuilds, two.rebuilds);
@@ -156,6 +161,20 @@ TEST(Determinism, OneAndTwoThreadsGiveBitwiseIdenticalState) {
   std::printf("%zu clumps, %zu elements, %zu candidate pairs, %zu touching (max %zu), %llu rebuilds\n",
               one.position.size(), one.elements, one.candidate_pairs, one.touching, one.max_touching,
               static_cast<unsigned long long>(one.rebuilds));
+}
+
+// step(n) writes the element sums on its last step only; what a caller reads
+// after it must be what n calls of step(1), each writing them, leave.
+TEST(Determinism, ElementSumsAfterManyStepsPerCallEqualThoseOfOneStepPerCall) {
+  const int steps = 300;
+  const Snapshot many = run(2, steps, 100);
+  const Snapshot one = run(2, steps, 1);
+  EXPECT_TRUE(bitwise_equal(many.position, one.position));
+  EXPECT_TRUE(bitwise_equal(many.element_force, one.element_force));
+  EXPECT_TRUE(bitwise_equal(many.element_torque, one.element_torque));
+  std::size_t loaded = 0;
+  for (const Vec3& f : many.element_force) loaded += f.squaredNorm() > 0.0;
+  EXPECT_GT(loaded, 100u) << "elements must carry contact forces for the comparison to mean anything";
 }
 
 // Between rebuilds the previous list keeps only what the history merge reads,

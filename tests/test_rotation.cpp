@@ -156,6 +156,7 @@ TEST(Rotation, ClumpsRotatedSideBySideMatchOneAtATimeBitwise) {
     clumps.angular_velocity.push_back(c % 5 == 4 ? Vec3::Zero() : Vec3(random_vector() * 3000.0));
     clumps.mass.push_back(1e-9 * (2.0 + u(rng)));
     clumps.inertia.push_back(sphere ? Vec3::Constant(2e-18) : Vec3(1e-18, 2e-18 + 1e-19 * u(rng), 3e-18));
+    clumps.inverse_inertia.push_back(clumps.inertia.back().cwiseInverse());
     clumps.force.push_back(random_vector() * 1e-8);
     clumps.torque.push_back(c % 5 == 4 ? Vec3::Zero() : Vec3(random_vector() * 1e-12));
     clumps.fixed.push_back(c % 6 == 5 ? 1 : 0);
