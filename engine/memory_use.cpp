@@ -25,8 +25,9 @@ MemoryUse Simulation::memory_use() const {
   m.elements = reserved_bytes(e.position, e.radius, e.owner, e.body_offset, e.force, e.torque, position_at_rebuild_,
                               reach_radius_);
   const ClumpStore& c = clumps_;
-  m.clumps = reserved_bytes(c.position, c.orientation, c.velocity, c.angular_velocity, c.mass, c.inertia, c.inverse_inertia, c.force,
-                            c.torque, c.fixed, c.shape, c.first_element, c.element_count, c.image, clump_margin_);
+  m.clumps =
+      reserved_bytes(c.position, c.orientation, c.velocity, c.angular_velocity, c.mass, c.inertia, c.inverse_inertia,
+                     c.force, c.torque, c.fixed, c.shape, c.first_element, c.element_count, c.image, clump_margin_);
   m.walls = wall_slot_bytes(wall_slots_) + wall_slot_bytes(spare_wall_slots_) + reserved_bytes(wall_active_);
   m.contacts = contact_bytes(contacts_);
   m.spare_contacts = contact_bytes(previous_history_);
