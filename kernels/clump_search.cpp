@@ -141,11 +141,11 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
       const std::size_t before = near[chunk].size();
       for_each_cell_within(bins, box, bins.cell_of[k], xa, bounds[k] + max_bound + skin, steps,
                            [&](std::size_t id, const Image& shift, const Vec3& image_shift) {
-                             const auto cell_begin = bins.sorted_owner.begin() + bins.cell_start[id];
-                             const auto cell_end = bins.sorted_owner.begin() + bins.cell_start[id + 1];
-                             for (auto s = static_cast<std::size_t>(std::upper_bound(cell_begin, cell_end, a) -
-                                                                    bins.sorted_owner.begin());
-                                  s < bins.cell_start[id + 1]; ++s) {
+                             const auto owners = bins.sorted_owner.begin();
+                             const std::size_t cell_end = bins.cell_start[id + 1];
+                             const auto first_later =
+                                 std::upper_bound(owners + bins.cell_start[id], owners + cell_end, a);
+                             for (auto s = static_cast<std::size_t>(first_later - owners); s < cell_end; ++s) {
                                const ClumpId b = bins.sorted_owner[s];
                                const double reach = bounds[k] + bins.sorted_radius[s] + skin;
                                if ((bins.sorted_position[s] + image_shift - xa).squaredNorm() >= reach * reach)
