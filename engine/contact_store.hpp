@@ -44,22 +44,20 @@ struct ContactStore {
   /// Pairs whose second element is e: column_pairs[column_start[e] .. column_start[e+1]).
   std::vector<ContactId> column_start;
   std::vector<ContactId> column_pairs;
-  /// The element whose column holds entry q, second[column_pairs[q]]: the
-  /// column sums read it in order instead of waiting on a scattered read of
-  /// `second` to learn where each pair's force goes.
-  std::vector<ElementId> column_element;
 
   /// Outputs of the pair pass, one slot per pair: the force on `first` (second
-  /// gets minus it) and each element's torque about its own centre.
+  /// gets minus it) and the torque on each element's clump about the clump's
+  /// centre of mass, so a clump's sums need neither its elements' positions nor
+  /// a pass per element.
   std::vector<Vec3> force_on_first;
   std::vector<Vec3> torque_on_first;
   std::vector<Vec3> torque_on_second;
 
   std::size_t size() const { return first.size(); }
 
-  /// column_start, column_pairs and column_element from `second`: each
+  /// column_start and column_pairs from `second`: each
   /// element's column lists its pairs in ascending order, the fixed order of
-  /// the per-element sums.
+  /// the sums.
   void index_columns();
 
   /// Added to the stored position of `second`: the value PeriodicBox::offset

@@ -345,9 +345,9 @@ void Simulation::compute_contact_forces(double elapsed) {
 
 void Simulation::compute_forces(double elapsed) {
   compute_contact_forces(elapsed);
-  reduce_to_elements(exec_, contacts_, wall_forces(), elements_.force, elements_.torque);
-  reduce_to_clumps(exec_, elements_.position, elements_.force, elements_.torque, clumps_.position,
-                   ClumpRanges{clumps_.first_element, clumps_.element_count}, clumps_.force, clumps_.torque);
+  reduce_to_clumps_fused(exec_, contacts_, wall_forces(), elements_.position, clumps_.position,
+                         ClumpRanges{clumps_.first_element, clumps_.element_count}, elements_.force, elements_.torque,
+                         clumps_.force, clumps_.torque, [](std::size_t) {});
 }
 
 template <class Model>
@@ -366,7 +366,7 @@ bool Simulation::finish_step(double dt, bool keep_element_sums) {
       [&](std::size_t e, Vec3& f, Vec3& t) {
         // The wall pass in place: element e against each active wall it has a
         // slot for, the slot written as wall_force_pass would, and added in
-        // wall order as reduce_to_elements would. A slot known to be zero, of
+        // wall order as add_element_walls would. A slot known to be zero, of
         // an element still apart from its wall, is left alone: adding its zeros
         // would not change f or t (they start at +0 and so never hold -0), and
         // rewriting them costs memory traffic.

@@ -34,8 +34,10 @@ namespace regolith {
 /// key on it, so that they never mix runs of two revisions. Since revision 6
 /// (positions no longer wrapped at rebuilds) the rebuild schedule is not such a
 /// change. Revision 7: bodies with unequal moments rotate by products with the
-/// reciprocals of their moments instead of quotients by them.
-inline constexpr int kResultsRevision = 7;
+/// reciprocals of their moments instead of quotients by them. Revision 8: pair
+/// torques are taken about the clumps' centres of mass and summed per clump,
+/// not per element first.
+inline constexpr int kResultsRevision = 8;
 
 struct ListStaleness;
 

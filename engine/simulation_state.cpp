@@ -85,7 +85,7 @@ void Simulation::restore_dynamic_state(DynamicState s) {
       std::all_of(contacts_.second.begin(), contacts_.second.end(), [ne](ElementId j) { return j < ne; });
   if (!pairs_fit) throw SetupError("restore_dynamic_state: the contact list names elements this system does not have");
   // The column index is derived from the pairs: rebuilt here, whatever the state
-  // carried (checkpoints hold column_start and column_pairs, not column_element).
+  // carried.
   contacts_.index_columns();
   // A state may carry a rolling-torque column its model does not keep (a
   // checkpoint holds whole histories), or lack one it keeps (zero then).

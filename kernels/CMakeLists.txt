@@ -1,5 +1,5 @@
 # Contact detection and force loops: no I/O, plain spans in, slots out.
-add_library(regolith_kernels neighbor_list.cpp element_search.cpp clump_search.cpp reduction.cpp
+add_library(regolith_kernels neighbor_list.cpp element_search.cpp clump_search.cpp
   wall_slot_list.cpp)
 add_library(regolith::kernels ALIAS regolith_kernels)
 target_include_directories(regolith_kernels PUBLIC

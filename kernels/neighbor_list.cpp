@@ -246,12 +246,9 @@ void ContactStore::index_columns() {
   for (std::size_t p = 0; p < pairs; ++p) ++column_start[second[p] + 1];
   std::partial_sum(column_start.begin(), column_start.end(), column_start.begin());
   size_for_overwrite(column_pairs, pairs);
-  size_for_overwrite(column_element, pairs);
   std::vector<ContactId> fill(column_start.begin(), column_start.end() - 1);
   for (std::size_t p = 0; p < pairs; ++p) {
-    const ContactId q = fill[second[p]]++;
-    column_pairs[q] = static_cast<ContactId>(p);
-    column_element[q] = second[p];
+    column_pairs[fill[second[p]]++] = static_cast<ContactId>(p);
   }
 }
 

@@ -1,5 +1,6 @@
 // The pair pass: data-parallel over candidate pairs, each pair's force and
-// torques written to its own slot (no atomics, no locks), for any contact model.
+// torques (about the two clumps' centres of mass) written to its own slot (no
+// atomics, no locks), for any contact model.
 #pragma once
 
 #include "engine/contact_store.hpp"
@@ -71,18 +72,21 @@ template <class Model>
     // Contact point halfway through the overlap.
     const double arm_i = ri - 0.5 * g.overlap;
     const double arm_j = rj - 0.5 * g.overlap;
-    const Vec3 vi = view.point_velocity(i, view.element_arm(i) + arm_i * g.normal);
-    const Vec3 vj = view.point_velocity(j, view.element_arm(j) - arm_j * g.normal);
+    // From each clump's centre of mass to the contact point.
+    const Vec3 lever_i = view.element_arm(i) + arm_i * g.normal;
+    const Vec3 lever_j = view.element_arm(j) - arm_j * g.normal;
+    const Vec3 vi = view.point_velocity(i, lever_i);
+    const Vec3 vj = view.point_velocity(j, lever_j);
     const Vec3 wi = view.clump_angular_velocity[view.element_owner[i]];
     const Vec3 wj = view.clump_angular_velocity[view.element_owner[j]];
     ContactHistory h = history.load<kRolling>(p);
     const ContactForce f = model(g, PairKinematics{vj - vi, wj - wi}, params, dt, h);
     history.store<kRolling>(p, h);
-    const Vec3 n_cross_f = g.normal.cross(f.force_on_i);
+    // Torques about the clumps' centres: the sums then add a clump's pairs as
+    // they come. j feels -F at lever_j: lever_j x (-F) = F x lever_j.
     force_on_first[p] = f.force_on_i;
-    torque_on_first[p] = arm_i * n_cross_f + f.couple_on_i;
-    // j feels -F at arm -arm_j*n: (-arm_j n) x (-F) = arm_j n x F.
-    torque_on_second[p] = arm_j * n_cross_f - f.couple_on_i;
+    torque_on_first[p] = lever_i.cross(f.force_on_i) + f.couple_on_i;
+    torque_on_second[p] = f.force_on_i.cross(lever_j) - f.couple_on_i;
   }
 }
 

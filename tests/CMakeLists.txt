@@ -23,6 +23,7 @@ set(REGOLITH_TEST_TOPICS
     test_skin_invariance
     test_spatial_order
     test_reduction
+    test_clump_collision
     test_step_allocation
     test_wall_slot_list
     test_step_timings)

@@ -216,7 +216,6 @@ TEST(State, RestoreRebuildsTheColumnIndexAndRefusesUnknownElements) {
   q.sim.restore_dynamic_state(q.sim.dynamic_state());
   EXPECT_EQ(q.sim.contacts().column_start, before.column_start);
   EXPECT_EQ(q.sim.contacts().column_pairs, before.column_pairs);
-  EXPECT_EQ(q.sim.contacts().column_element, before.column_element);
   DynamicState bad = q.sim.dynamic_state();
   bad.contacts.second[0] = 3;  // there are elements 0, 1 and 2
   EXPECT_THROW(q.sim.restore_dynamic_state(std::move(bad)), SetupError);

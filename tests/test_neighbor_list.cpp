@@ -108,7 +108,6 @@ void expect_well_formed(const ContactStore& s, std::size_t n) {
   for (std::size_t e = 0; e < n; ++e)
     for (ContactId k = s.column_start[e]; k < s.column_start[e + 1]; ++k) {
       ASSERT_EQ(s.second[s.column_pairs[k]], e);
-      ASSERT_EQ(s.column_element[k], e);
       ++seen[s.column_pairs[k]];
     }
   for (int v : seen) ASSERT_EQ(v, 1);

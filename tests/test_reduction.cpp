@@ -1,14 +1,16 @@
-// The fused sums (pair slots and walls to elements, elements to clumps, in one
-// pass over clumps, elements taken in blocks) against the two separate passes
-// they replace, which sum each element's row, column and walls in turn: bitwise
-// the same element and clump forces and torques, for clumps of one element, of
-// several, of more than a block, and for any thread count.
+// The clump sums (each clump's pair slots, its rows then its columns, then its
+// elements' walls) and the element sums they can write beside them, against a
+// brute-force reference that visits every pair and wall slot once in list
+// order; bitwise the same for any thread count, and the same clump sums whether
+// or not the element sums are written. The pair slots hold torques about the
+// clumps' centres of mass, the wall slots torques about the element centres.
 #include "kernels/reduction.hpp"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstdint>
 #include <random>
 #include <vector>
@@ -73,12 +75,8 @@ Specimen make_specimen(const std::vector<std::uint32_t>& sizes, std::uint64_t se
   for (ElementId j : c.second) ++c.column_start[j + 1];
   for (std::size_t e = 0; e < n; ++e) c.column_start[e + 1] += c.column_start[e];
   c.column_pairs.resize(c.second.size());
-  c.column_element.resize(c.second.size());
   std::vector<ContactId> fill(c.column_start.begin(), c.column_start.end() - 1);
-  for (ContactId p = 0; p < c.second.size(); ++p) {
-    c.column_element[fill[c.second[p]]] = c.second[p];
-    c.column_pairs[fill[c.second[p]]++] = p;
-  }
+  for (ContactId p = 0; p < c.second.size(); ++p) c.column_pairs[fill[c.second[p]]++] = p;
   // Slots for a random subset of the two walls, in wall order, as the slot list keeps them.
   s.wall_start.push_back(0);
   for (std::size_t e = 0; e < n; ++e) {
@@ -99,23 +97,49 @@ struct Sums {
   std::vector<std::size_t> after_calls;
 };
 
-Sums separate_passes(const Specimen& s) {
-  const Executor exec(1);
+/// Every pair once, in list order, to both its clumps; then every active wall
+/// slot. Element torques about the element centre: a pair's torque about the
+/// clump's centre less the lever arm's moment of the pair's force.
+Sums brute_force(const Specimen& s) {
   const std::size_t n = s.element_position.size();
-  Sums out{std::vector<Vec3>(n),
-           std::vector<Vec3>(n),
-           std::vector<Vec3>(s.first_element.size()),
-           std::vector<Vec3>(s.first_element.size()),
+  const std::size_t clumps = s.first_element.size();
+  std::vector<ClumpId> owner(n);
+  for (std::size_t c = 0; c < clumps; ++c)
+    for (std::uint32_t k = 0; k < s.element_count[c]; ++k) owner[s.first_element[c] + k] = static_cast<ClumpId>(c);
+  const auto lever = [&](std::size_t e) -> Vec3 { return s.element_position[e] - s.clump_position[owner[e]]; };
+  Sums out{std::vector<Vec3>(n, Vec3::Zero()),
+           std::vector<Vec3>(n, Vec3::Zero()),
+           std::vector<Vec3>(clumps, Vec3::Zero()),
+           std::vector<Vec3>(clumps, Vec3::Zero()),
            {}};
-  reduce_to_elements(exec, s.contacts, s.walls(), out.element_force, out.element_torque);
-  reduce_to_clumps(exec, s.element_position, out.element_force, out.element_torque, s.clump_position,
-                   ClumpRanges{s.first_element, s.element_count}, out.clump_force, out.clump_torque);
+  const ContactStore& c = s.contacts;
+  for (std::size_t p = 0; p < c.size(); ++p) {
+    const ElementId i = c.first[p];
+    const ElementId j = c.second[p];
+    const Vec3& f = c.force_on_first[p];
+    out.clump_force[owner[i]] += f;
+    out.clump_torque[owner[i]] += c.torque_on_first[p];
+    out.clump_force[owner[j]] -= f;
+    out.clump_torque[owner[j]] += c.torque_on_second[p];
+    out.element_force[i] += f;
+    out.element_torque[i] += c.torque_on_first[p] - lever(i).cross(f);
+    out.element_force[j] -= f;
+    out.element_torque[j] += c.torque_on_second[p] + lever(j).cross(f);
+  }
+  for (std::size_t e = 0; e < n; ++e)
+    for (std::uint32_t k = s.wall_start[e]; k < s.wall_start[e + 1]; ++k) {
+      if (!s.wall_active[s.wall_of[k]]) continue;
+      out.element_force[e] += s.wall_force[k];
+      out.element_torque[e] += s.wall_torque[k];
+      out.clump_force[owner[e]] += s.wall_force[k];
+      out.clump_torque[owner[e]] += lever(e).cross(s.wall_force[k]) + s.wall_torque[k];
+    }
   return out;
 }
 
-Sums fused_pass(const Specimen& s, int threads) {
+Sums fused_pass(const Specimen& s, int threads, bool element_sums) {
   const Executor exec(threads);
-  const std::size_t n = s.element_position.size();
+  const std::size_t n = element_sums ? s.element_position.size() : 0;
   Sums out{std::vector<Vec3>(n), std::vector<Vec3>(n), std::vector<Vec3>(s.first_element.size()),
            std::vector<Vec3>(s.first_element.size()), std::vector<std::size_t>(s.first_element.size(), 0)};
   std::vector<Vec3> seen_force(s.first_element.size());
@@ -138,35 +162,47 @@ void expect_same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b, co
           << what << " " << k << " component " << d;
 }
 
-void expect_fused_matches_separate(const std::vector<std::uint32_t>& sizes) {
+// The slots are of order one and a clump or element sums a few dozen: the two
+// orders of summation may differ by some ulps of the largest partial sum.
+void expect_close(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const char* what) {
+  ASSERT_EQ(a.size(), b.size()) << what;
+  for (std::size_t k = 0; k < a.size(); ++k) ASSERT_LT((a[k] - b[k]).norm(), 1e-12) << what << " " << k;
+}
+
+void expect_sums_of_each_clump(const std::vector<std::uint32_t>& sizes) {
   const Specimen s = make_specimen(sizes, 42 + sizes.size());
   ASSERT_GT(s.contacts.size(), 100u);
-  const Sums reference = separate_passes(s);
-  for (int threads : {1, 2}) {
-    const Sums fused = fused_pass(s, threads);
-    expect_same_bits(fused.element_force, reference.element_force, "element force");
-    expect_same_bits(fused.element_torque, reference.element_torque, "element torque");
-    expect_same_bits(fused.clump_force, reference.clump_force, "clump force");
-    expect_same_bits(fused.clump_torque, reference.clump_torque, "clump torque");
-    for (std::size_t c = 0; c < sizes.size(); ++c) EXPECT_EQ(fused.after_calls[c], 1u) << "clump " << c;
-  }
+  const Sums reference = brute_force(s);
+  const Sums one = fused_pass(s, 1, true);
+  expect_close(one.clump_force, reference.clump_force, "clump force");
+  expect_close(one.clump_torque, reference.clump_torque, "clump torque");
+  expect_close(one.element_force, reference.element_force, "element force");
+  expect_close(one.element_torque, reference.element_torque, "element torque");
+  for (int threads : {1, 2})
+    for (bool element_sums : {true, false}) {
+      const Sums other = fused_pass(s, threads, element_sums);
+      expect_same_bits(other.clump_force, one.clump_force, "clump force");
+      expect_same_bits(other.clump_torque, one.clump_torque, "clump torque");
+      if (element_sums) {
+        expect_same_bits(other.element_force, one.element_force, "element force");
+        expect_same_bits(other.element_torque, one.element_torque, "element torque");
+      }
+      for (std::size_t c = 0; c < sizes.size(); ++c) EXPECT_EQ(other.after_calls[c], 1u) << "clump " << c;
+    }
 }
 
-TEST(FusedSums, MatchTheSeparatePassesForSpheres) {
-  expect_fused_matches_separate(std::vector<std::uint32_t>(5000, 1));
+TEST(ClumpSums, EqualTheBruteForceSumsForSpheres) { expect_sums_of_each_clump(std::vector<std::uint32_t>(5000, 1)); }
+
+TEST(ClumpSums, EqualTheBruteForceSumsForTenSphereClumps) {
+  expect_sums_of_each_clump(std::vector<std::uint32_t>(3000, 10));
 }
 
-TEST(FusedSums, MatchTheSeparatePassesForTenSphereClumps) {
-  expect_fused_matches_separate(std::vector<std::uint32_t>(3000, 10));
-}
-
-TEST(FusedSums, MatchTheSeparatePassesForMixedClumpsLargerThanABlock) {
-  // Sizes around and beyond the block of kSumBlock elements, mixed with spheres.
+TEST(ClumpSums, EqualTheBruteForceSumsForMixedClumps) {
+  // Clumps of 1 to 53 elements side by side: runs of rows and columns of many lengths.
   std::vector<std::uint32_t> sizes;
   for (int k = 0; k < 400; ++k)
-    for (std::uint32_t size : {1u, kSumBlock - 1, kSumBlock, kSumBlock + 1, 3 * kSumBlock + 5, 2u})
-      sizes.push_back(size);
-  expect_fused_matches_separate(sizes);
+    for (std::uint32_t size : {1u, 15u, 16u, 17u, 53u, 2u}) sizes.push_back(size);
+  expect_sums_of_each_clump(sizes);
 }
 
 }  // namespace
