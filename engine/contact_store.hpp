@@ -52,6 +52,12 @@ struct ContactStore {
   std::vector<Vec3> force_on_first;
   std::vector<Vec3> torque_on_first;
   std::vector<Vec3> torque_on_second;
+  /// 1 where the pair's outputs or history may hold something other than zero.
+  /// Most candidates stay apart for many steps (two thirds of them in a settled
+  /// collapse, five sixths in its flow); the pair pass writes an apart pair's
+  /// zeros once, when it parts, instead of at every step. Sized with the list;
+  /// a list without it (a restored state) is taken as live throughout.
+  std::vector<std::uint8_t> slots_live;
 
   std::size_t size() const { return first.size(); }
 

@@ -206,6 +206,7 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
   const bool merge_rolling = fresh.keeps_rolling_torque && previous.keeps_rolling_torque;
   for (auto* out : {&fresh.force_on_first, &fresh.torque_on_first, &fresh.torque_on_second})
     size_for_overwrite(*out, pairs);
+  size_for_overwrite(fresh.slots_live, pairs);
 
   const bool have_previous = previous.row_start.size() == n + 1;
   exec.for_each(chunks, 1, [&](std::size_t chunk) {
@@ -232,6 +233,8 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
         fresh.force_on_first[p].setZero();
         fresh.torque_on_first[p].setZero();
         fresh.torque_on_second[p].setZero();
+        // A carried history is released by the next pass if the pair is apart.
+        fresh.slots_live[p] = same ? 1 : 0;
       }
     }
   });

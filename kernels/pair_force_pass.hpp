@@ -8,6 +8,7 @@
 #include "kernels/body_view.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <stdexcept>
 
 namespace regolith {
@@ -38,6 +39,7 @@ template <class Model>
   const Vec3 period = contacts.period;
   const std::span<Vec3> force_on_first(contacts.force_on_first), torque_on_first(contacts.torque_on_first),
       torque_on_second(contacts.torque_on_second);
+  const std::span<std::uint8_t> live(contacts.slots_live);
   for (std::size_t p = begin; p < end; ++p) {
     const ElementId i = first[p];
     const ElementId j = second[p];
@@ -49,7 +51,11 @@ template <class Model>
     const double touch = ri + rj;
     const double dist2 = d.squaredNorm();
     if (dist2 >= touch * touch) {
-      // Apart: the contact is over and its tangential spring released.
+      // Apart: the contact is over and its tangential spring released. Slots
+      // already zero are left alone (a model with a neck may pull apart pairs,
+      // and writes them all).
+      if (!ActsApart<Model> && !live[p]) continue;
+      live[p] = ActsApart<Model> ? 1 : 0;
       history.store<kRolling>(p, ContactHistory{});
       force_on_first[p].setZero();
       if constexpr (ActsApart<Model>) {
@@ -67,6 +73,7 @@ template <class Model>
       torque_on_second[p].setZero();
       continue;
     }
+    live[p] = 1;
     const double dist = std::sqrt(dist2);
     const ContactGeometry g{d * (1.0 / dist), touch - dist, ri * rj / touch};
     // Contact point halfway through the overlap.
@@ -95,6 +102,7 @@ void pair_force_pass(const Executor& exec, const BodyView& body, const typename 
                      ContactStore& contacts) {
   if (Model::keeps_rolling_torque && !contacts.keeps_rolling_torque)
     throw std::logic_error("pair pass: the model keeps a rolling torque and the contact list has no column for it");
+  if (contacts.slots_live.size() != contacts.size()) contacts.slots_live.assign(contacts.size(), 1);
   exec.for_range(contacts.size(), 4096, [&](std::size_t begin, std::size_t end) {
     pair_force_range<Model>(begin, end, body, params, dt, contacts);
   });

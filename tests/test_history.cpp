@@ -10,6 +10,8 @@
 #include <cmath>
 #include <cstdio>
 #include <numbers>
+#include <random>
+#include <span>
 #include <vector>
 
 namespace regolith::test {
@@ -129,6 +131,58 @@ RollerRun roll(double skin, int steps, double rolling_friction = 0.0) {
   run.speed = sim.clumps().velocity[3].norm();
   run.time = sim.time();
   return run;
+}
+
+// A pair that parts stays in the candidate list until the next rebuild. While
+// apart it exerts nothing and carries no spring, so that it starts unstretched
+// if it touches again; the pass writes those zeros once, when the pair parts,
+// and must never leave a parted pair's old force or spring behind.
+TEST(History, ApartPairsHoldZeroSlotsAndNoSpring) {
+  constexpr double r = 40e-6;
+  SimulationParams p = quiet_params(1e-6, table3_contact());
+  p.skin = 2.0 * r;  // wide: pairs part and meet again inside one list
+  QuietSimulation q(p);
+  Simulation& sim = q.sim;
+  const TemplateId sphere = sim.add_template(ClumpTemplate::sphere(r, kDensity));
+  const TemplateId clump = sim.add_template(four_sphere_clump(0.6 * r));
+  std::mt19937 gen(7);
+  // A loose cloud falling in on itself: grains meet, slide, part and meet again.
+  for (int x = 0; x < 4; ++x)
+    for (int y = 0; y < 4; ++y)
+      for (int z = 0; z < 2; ++z) {
+        const Vec3 at_lattice = 2.3 * r * Vec3(x - 1.5, y - 1.5, z - 0.5);
+        const Vec3 v = -0.6 * at_lattice / (2.3 * r) * 0.05 +
+                       Vec3(uniform(gen, -0.02, 0.02), uniform(gen, -0.02, 0.02), uniform(gen, -0.02, 0.02));
+        sim.add_clump((x + y + z) % 2 ? sphere : clump, at(at_lattice, v, Vec3(0.0, 0.0, uniform(gen, -500, 500))));
+      }
+  sim.initialize();
+  ASSERT_TRUE(q.warnings.empty()) << q.warnings.front();
+  std::size_t partings = 0;
+  std::size_t apart_checked = 0;
+  std::vector<std::uint8_t> touching_before;
+  for (int k = 0; k < 4000; ++k) {
+    const std::uint64_t rebuilds = sim.rebuilds();
+    sim.step();
+    const ContactStore& c = sim.contacts();
+    const std::span<const Vec3> x = sim.elements().position;
+    const std::span<const double> radius = sim.elements().radius;
+    std::vector<std::uint8_t> touching(c.size());
+    for (std::size_t pair = 0; pair < c.size(); ++pair) {
+      const double gap = (x[c.second[pair]] - x[c.first[pair]]).norm() - radius[c.first[pair]] - radius[c.second[pair]];
+      touching[pair] = gap < 0.0;
+      if (touching[pair]) continue;
+      ++apart_checked;
+      ASSERT_EQ(c.force_on_first[pair], Vec3::Zero()) << "step " << k << " pair " << pair;
+      ASSERT_EQ(c.torque_on_first[pair], Vec3::Zero()) << "step " << k << " pair " << pair;
+      ASSERT_EQ(c.torque_on_second[pair], Vec3::Zero()) << "step " << k << " pair " << pair;
+      ASSERT_EQ(c.tangential_spring[pair], Vec3::Zero()) << "step " << k << " pair " << pair;
+      if (sim.rebuilds() == rebuilds && touching_before.size() == c.size() && touching_before[pair]) ++partings;
+    }
+    touching_before = std::move(touching);
+  }
+  std::printf("%zu partings inside one list, %zu apart pairs checked, %llu rebuilds\n", partings, apart_checked,
+              static_cast<unsigned long long>(sim.rebuilds()));
+  EXPECT_GT(partings, 20u) << "the cloud should part pairs within a list";
 }
 
 TEST(History, TangentialForceIsContinuousAcrossContactListRebuilds) {
