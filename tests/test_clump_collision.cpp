@@ -3,11 +3,12 @@
 // momentum and the total angular momentum about any point are conserved, while
 // the clumps' own spins and velocities change. A torque taken about the wrong
 // point (an element's centre instead of its clump's centre of mass, say) breaks
-// the second law, not the first.
+// the conservation of angular momentum, not that of momentum.
 #include "support.hpp"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 namespace regolith::test {
