@@ -101,17 +101,17 @@ void BM_ColumnStep(benchmark::State& state) {
   time_ten_steps(state, sim);
 }
 
-// The element and clump sums (row, column, walls; then per clump) of a step, on
-// the column's current contact outputs (pairs/s is not the unit: elements/s).
+// The clump sums (each clump's rows, columns and walls) of a step, on the
+// column's current contact outputs, without the element sums that only a call's
+// last step writes (pairs/s is not the unit: elements/s).
 void BM_Reduction(benchmark::State& state) {
   Simulation& sim = column(kind_arg(state.range(0)), static_cast<std::size_t>(state.range(1)),
                            phase_arg(state.range(2)), static_cast<int>(state.range(3)));
   const Executor exec(static_cast<int>(state.range(3)));
-  std::vector<Vec3> ef(sim.elements().size()), et(sim.elements().size()), cf(sim.clumps().size()),
-      ct(sim.clumps().size());
+  std::vector<Vec3> cf(sim.clumps().size()), ct(sim.clumps().size());
   for (auto _ : state) {
     reduce_to_clumps_fused(exec, sim.contacts(), sim.wall_forces(), sim.elements().position, sim.clumps().position,
-                           ClumpRanges{sim.clumps().first_element, sim.clumps().element_count}, ef, et, cf, ct,
+                           ClumpRanges{sim.clumps().first_element, sim.clumps().element_count}, {}, {}, cf, ct,
                            [](std::size_t) {});
     benchmark::DoNotOptimize(cf.data());
   }

@@ -61,9 +61,8 @@ struct ContactStore {
 
   std::size_t size() const { return first.size(); }
 
-  /// column_start and column_pairs from `second`: each
-  /// element's column lists its pairs in ascending order, the fixed order of
-  /// the sums.
+  /// column_start and column_pairs from `second`: each element's column lists
+  /// its pairs in ascending order, the fixed order of the sums.
   void index_columns();
 
   /// Added to the stored position of `second`: the value PeriodicBox::offset

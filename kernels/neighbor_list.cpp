@@ -250,9 +250,7 @@ void ContactStore::index_columns() {
   std::partial_sum(column_start.begin(), column_start.end(), column_start.begin());
   size_for_overwrite(column_pairs, pairs);
   std::vector<ContactId> fill(column_start.begin(), column_start.end() - 1);
-  for (std::size_t p = 0; p < pairs; ++p) {
-    column_pairs[fill[second[p]]++] = static_cast<ContactId>(p);
-  }
+  for (std::size_t p = 0; p < pairs; ++p) column_pairs[fill[second[p]]++] = static_cast<ContactId>(p);
 }
 
 }  // namespace regolith
