@@ -71,10 +71,11 @@ void drift(const Executor& exec, ClumpStore& clumps, double dt) {
 
 void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore& elements) {
   exec.for_each(clumps.size(), 1024, [&](std::size_t c) {
-    const Mat3 r = clumps.orientation[c].toRotationMatrix();
+    const RotationMatrix r = RotationMatrix::of(clumps.orientation[c]);
+    const Xyz centre = Xyz::of(clumps.position[c]);
     const ElementId first = clumps.first_element[c];
     for (ElementId e = first; e < first + clumps.element_count[c]; ++e)
-      elements.position[e] = clumps.position[c] + r * elements.body_offset[e];
+      (centre + r * Xyz::of(elements.body_offset[e])).store(elements.position[e]);
   });
 }
 
@@ -107,18 +108,19 @@ ListStaleness kick_drift_place(const Executor& exec, ClumpStore& clumps, Element
                 out, staleness(c, kick_drift_place_clump(clumps, c, elements, gravity, h, dt, reference)));
             continue;
           }
-          const Mat3 r0 = kick_and_move_clump(clumps, c, gravity, h, dt);
+          Xyz omega{};
+          const RotationMatrix r0 = kick_and_move_clump(clumps, c, gravity, h, dt, omega);
           rotating[lanes] = c;
           orientation[lanes] = &clumps.orientation[c];
           inverse_inertia[lanes] = clumps.inverse_inertia[c];
-          body_l[lanes] = body_angular_momentum(r0, clumps.inertia[c], clumps.angular_velocity[c]);
+          body_l[lanes] = body_angular_momentum(r0, Xyz::of(clumps.inertia[c]), omega).vec();
           ++lanes;
         }
         rotate_free_lanes(lanes, orientation, body_l, inverse_inertia, dt);
         for (std::size_t k = 0; k < lanes; ++k) {
           const std::size_t c = rotating[k];
-          const Mat3 r1 = clumps.orientation[c].toRotationMatrix();
-          clumps.angular_velocity[c] = world_angular_velocity(r1, inverse_inertia[k], body_l[k]);
+          const RotationMatrix r1 = RotationMatrix::of(clumps.orientation[c]);
+          world_angular_velocity(r1, Xyz::of(inverse_inertia[k]), Xyz::of(body_l[k])).store(clumps.angular_velocity[c]);
           out = ListStaleness::merge(out, staleness(c, place_clump_elements(clumps, c, r1, elements, reference)));
         }
         return out;

@@ -10,6 +10,7 @@
 #include "engine/clump_store.hpp"
 #include "engine/element_store.hpp"
 #include "engine/parallel.hpp"
+#include "engine/rotation.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -63,23 +64,31 @@ inline Quat cayley_step_world(const Quat& q, const Vec3& omega, double dt) {
 void rotate_free(Quat& orientation, Vec3& body_angular_momentum, const Vec3& inverse_inertia, double dt);
 
 /// A body's angular momentum in its principal frame, I R^T omega, given r = R(q).
-inline Vec3 body_angular_momentum(const Mat3& r, const Vec3& inertia, const Vec3& omega) {
-  return inertia.cwiseProduct(r.transpose() * omega);
+inline Xyz body_angular_momentum(const RotationMatrix& r, const Xyz& inertia, const Xyz& omega) {
+  return inertia.times_each(r.transpose_times(omega));
 }
 
 /// The world-frame angular velocity R I^-1 L of a body-frame angular momentum,
 /// given I^-1, the reciprocals of the principal moments.
-inline Vec3 world_angular_velocity(const Mat3& r, const Vec3& inverse_inertia, const Vec3& body_l) {
-  return r * body_l.cwiseProduct(inverse_inertia);
+inline Xyz world_angular_velocity(const RotationMatrix& r, const Xyz& inverse_inertia, const Xyz& body_l) {
+  return r * body_l.times_each(inverse_inertia);
 }
 
 /// The angular half kick of a body with unequal principal moments, given
 /// r = R(q): L += T h, returned as the new world-frame angular velocity. As
 /// omega += J^-1 T h with J^-1 = R I^-1 R^T: two rotations of a vector instead
 /// of four for taking omega to L and back.
-inline Vec3 kicked_angular_velocity(const Mat3& r, const Vec3& inverse_inertia, const Vec3& omega, const Vec3& torque,
-                                    double h) {
-  return omega + world_angular_velocity(r, inverse_inertia, r.transpose() * (torque * h));
+inline Xyz kicked_angular_velocity(const RotationMatrix& r, const Xyz& inverse_inertia, const Xyz& omega,
+                                   const Xyz& torque, double h) {
+  return omega + world_angular_velocity(r, inverse_inertia, r.transpose_times(torque * h));
+}
+
+/// The same for clump c, written to its angular velocity and returned.
+inline Xyz kick_angular_velocity(ClumpStore& clumps, std::size_t c, const RotationMatrix& r, double h) {
+  const Xyz omega = kicked_angular_velocity(r, Xyz::of(clumps.inverse_inertia[c]), Xyz::of(clumps.angular_velocity[c]),
+                                            Xyz::of(clumps.torque[c]), h);
+  omega.store(clumps.angular_velocity[c]);
+  return omega;
 }
 
 /// One clump's half kick: v += (F/m + g) h, L += T h (nothing for a fixed clump).
@@ -91,19 +100,18 @@ inline void half_kick_clump(ClumpStore& clumps, std::size_t c, const Vec3& gravi
     clumps.angular_velocity[c] += clumps.torque[c] * (h / inertia.x());
     return;
   }
-  clumps.angular_velocity[c] =
-      kicked_angular_velocity(clumps.orientation[c].toRotationMatrix(), clumps.inverse_inertia[c],
-                              clumps.angular_velocity[c], clumps.torque[c], h);
+  kick_angular_velocity(clumps, c, RotationMatrix::of(clumps.orientation[c]), h);
 }
 
-/// The free rotation over dt of a body with unequal principal moments, given
-/// r0 = R(q); returns R of the new orientation.
-inline Mat3 drift_rotation(ClumpStore& clumps, std::size_t c, const Mat3& r0, double dt) {
-  const Vec3& inertia = clumps.inertia[c];
-  Vec3 body_l = body_angular_momentum(r0, inertia, clumps.angular_velocity[c]);
+/// The free rotation over dt of a body with unequal principal moments and
+/// world-frame angular velocity omega, given r0 = R(q); returns R of the new
+/// orientation.
+inline RotationMatrix drift_rotation(ClumpStore& clumps, std::size_t c, const RotationMatrix& r0, const Xyz& omega,
+                                     double dt) {
+  Vec3 body_l = body_angular_momentum(r0, Xyz::of(clumps.inertia[c]), omega).vec();
   rotate_free(clumps.orientation[c], body_l, clumps.inverse_inertia[c], dt);
-  const Mat3 r1 = clumps.orientation[c].toRotationMatrix();
-  clumps.angular_velocity[c] = world_angular_velocity(r1, clumps.inverse_inertia[c], body_l);
+  const RotationMatrix r1 = RotationMatrix::of(clumps.orientation[c]);
+  world_angular_velocity(r1, Xyz::of(clumps.inverse_inertia[c]), Xyz::of(body_l)).store(clumps.angular_velocity[c]);
   return r1;
 }
 
@@ -116,26 +124,26 @@ inline void drift_clump(ClumpStore& clumps, std::size_t c, double dt) {
     clumps.orientation[c] = cayley_step_world(clumps.orientation[c], clumps.angular_velocity[c], dt);
     return;
   }
-  drift_rotation(clumps, c, clumps.orientation[c].toRotationMatrix(), dt);
+  drift_rotation(clumps, c, RotationMatrix::of(clumps.orientation[c]), Xyz::of(clumps.angular_velocity[c]), dt);
 }
 
 /// One clump's element positions, x = X + R b with r = R(q); returns the largest
 /// squared distance of its elements from `reference` (the positions at the last rebuild).
-inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, const Mat3& r, ElementStore& elements,
-                                   std::span<const Vec3> reference) {
+inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, const RotationMatrix& r,
+                                   ElementStore& elements, std::span<const Vec3> reference) {
   double moved = 0.0;
   const ElementId first = clumps.first_element[c];
   const ElementId last = first + clumps.element_count[c];
-  const Vec3 centre = clumps.position[c];
+  const Xyz centre = Xyz::of(clumps.position[c]);
   // Raw pointers and the new position kept in registers: through the vectors,
   // the compiler reloads the array and the position just stored at every
   // element, for fear the stores alias them.
   Vec3* const position = elements.position.data();
   const Vec3* const offset = elements.body_offset.data();
   for (ElementId e = first; e < last; ++e) {
-    const Vec3 x = centre + r * offset[e];
-    position[e] = x;
-    moved = std::max(moved, (x - reference[e]).squaredNorm());
+    const Xyz x = centre + r * Xyz::of(offset[e]);
+    x.store(position[e]);
+    moved = std::max(moved, (x - Xyz::of(reference[e])).squared_norm());
   }
   return moved;
 }
@@ -148,16 +156,17 @@ inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, Elem
     elements.position[first] = clumps.position[c];
     return (elements.position[first] - reference[first]).squaredNorm();
   }
-  return place_clump_elements(clumps, c, clumps.orientation[c].toRotationMatrix(), elements, reference);
+  return place_clump_elements(clumps, c, RotationMatrix::of(clumps.orientation[c]), elements, reference);
 }
 
 /// The half kick and the translation of a body with unequal moments that is not
-/// fixed, the start of kick_drift_place_clump; returns R(q).
-inline Mat3 kick_and_move_clump(ClumpStore& clumps, std::size_t c, const Vec3& gravity, double h, double dt) {
+/// fixed, the start of kick_drift_place_clump; returns R(q) and the kicked
+/// angular velocity (also written to the clump).
+inline RotationMatrix kick_and_move_clump(ClumpStore& clumps, std::size_t c, const Vec3& gravity, double h, double dt,
+                                          Xyz& omega) {
   clumps.velocity[c] += (clumps.force[c] / clumps.mass[c] + gravity) * h;
-  const Mat3 r0 = clumps.orientation[c].toRotationMatrix();
-  clumps.angular_velocity[c] =
-      kicked_angular_velocity(r0, clumps.inverse_inertia[c], clumps.angular_velocity[c], clumps.torque[c], h);
+  const RotationMatrix r0 = RotationMatrix::of(clumps.orientation[c]);
+  omega = kick_angular_velocity(clumps, c, r0, h);
   clumps.position[c] += clumps.velocity[c] * dt;
   return r0;
 }
@@ -172,8 +181,9 @@ inline double kick_drift_place_clump(ClumpStore& clumps, std::size_t c, ElementS
     drift_clump(clumps, c, dt);
     return place_clump_elements(clumps, c, elements, reference);
   }
-  const Mat3 r0 = kick_and_move_clump(clumps, c, gravity, h, dt);
-  const Mat3 r1 = drift_rotation(clumps, c, r0, dt);
+  Xyz omega{};
+  const RotationMatrix r0 = kick_and_move_clump(clumps, c, gravity, h, dt, omega);
+  const RotationMatrix r1 = drift_rotation(clumps, c, r0, omega, dt);
   return place_clump_elements(clumps, c, r1, elements, reference);
 }
 

@@ -70,9 +70,9 @@ ClumpId Simulation::add_clump(TemplateId shape, const ClumpInit& init) {
   clumps_.first_element.push_back(static_cast<ElementId>(elements_.size()));
   clumps_.element_count.push_back(static_cast<std::uint32_t>(t.size()));
   clumps_.image.push_back(Image::Zero());
-  const Mat3 r = clumps_.orientation.back().toRotationMatrix();
+  const RotationMatrix r = RotationMatrix::of(clumps_.orientation.back());
   for (std::size_t k = 0; k < t.size(); ++k) {
-    elements_.position.push_back(init.position + r * t.offsets[k]);
+    elements_.position.push_back((Xyz::of(init.position) + r * Xyz::of(t.offsets[k])).vec());
     elements_.radius.push_back(t.radii[k]);
     elements_.owner.push_back(id);
     elements_.body_offset.push_back(t.offsets[k]);

@@ -26,7 +26,8 @@ set(REGOLITH_TEST_TOPICS
     test_clump_collision
     test_step_allocation
     test_wall_slot_list
-    test_step_timings)
+    test_step_timings
+    test_rotation_matrix)
 
 foreach(topic IN LISTS REGOLITH_TEST_TOPICS)
   add_executable(${topic} ${topic}.cpp)
