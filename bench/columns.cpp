@@ -35,8 +35,14 @@ double column_width(const Block& b) {
 Simulation column_sim(int threads, double width, double depth) {
   SimulationParams p;  // Table 3 in SI, dt 1e-6 s, gravity 9.81
   p.threads = threads;
-  // A quick (CI smoke) specimen is caught mid-fall, with collisions under way.
-  if (quick_specimens()) p.max_initial_overlap = 0.5;
+  // The engine's refusal of overlaps above 1% of the smaller radius guards
+  // placements made by hand. A column this engine settled under gravity holds
+  // deeper static overlaps at the foot of its force chains with Table 3's soft
+  // kn = 10 N/m: 1.34% (4.0e-7 m) in the 30,000-sphere B1 column, which then
+  // could not be reloaded from its own cache. 5% admits such a bed and still
+  // refuses a placement error. A quick (CI smoke) specimen is caught mid-fall,
+  // with collisions under way.
+  p.max_initial_overlap = quick_specimens() ? 0.5 : 0.05;
   Simulation sim(p);
   sim.add_wall(Wall{"floor", Vec3::Zero(), Vec3::UnitZ()});
   sim.add_wall(Wall{"back", Vec3::Zero(), Vec3::UnitX()});
