@@ -41,8 +41,12 @@ void BM_ContactKernel(benchmark::State& state, BedKind kind) {
   const Executor exec(threads);
   const BodyView body{sim.elements().position, sim.elements().radius, sim.elements().owner,
                       sim.clumps().position,   sim.clumps().velocity, sim.clumps().angular_velocity};
+  // Private row sums too (the clumps' own force and torque are the state's).
+  std::vector<Vec3> row_force(sim.clumps().size()), row_torque(sim.clumps().size());
+  const RowSums sums{
+      ClumpRanges{sim.clumps().first_element, sim.clumps().element_count}, row_force, row_torque, {}, {}};
   for (auto _ : state) {
-    pair_force_pass<LinearSpringDashpot>(exec, body, sim.params().contact, sim.params().time_step, contacts);
+    pair_force_pass<LinearSpringDashpot>(exec, body, sim.params().contact, sim.params().time_step, contacts, sums);
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * contacts.size()));
@@ -101,9 +105,11 @@ void BM_ColumnStep(benchmark::State& state) {
   time_ten_steps(state, sim);
 }
 
-// The clump sums (each clump's rows, columns and walls) of a step, on the
-// column's current contact outputs, without the element sums that only a call's
-// last step writes (pairs/s is not the unit: elements/s).
+// The clump sums of a step after the pair pass (each clump's columns and walls,
+// the pair pass having summed its rows), on the column's current contact
+// outputs, without the element sums that only a call's last step writes
+// (pairs/s is not the unit: elements/s). The sums go on from what cf and ct
+// hold, which each iteration grows; their values do not change the cost.
 void BM_Reduction(benchmark::State& state) {
   Simulation& sim = column(kind_arg(state.range(0)), static_cast<std::size_t>(state.range(1)),
                            phase_arg(state.range(2)), static_cast<int>(state.range(3)));

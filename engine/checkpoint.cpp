@@ -11,7 +11,10 @@
 namespace regolith {
 namespace {
 
-constexpr char kMagic[8] = {'R', 'G', 'L', 'C', 'K', 'P', 'T', '3'};
+constexpr char kMagic[8] = {'R', 'G', 'L', 'C', 'K', 'P', 'T', '4'};
+// Version 3 is read too: it has one more array, the pairs' torques on their
+// first elements' clumps, which the pair pass now sums without a slot.
+constexpr char kOldestVersion = '3';
 constexpr std::uint32_t kByteOrderMark = 0x01020304u;
 
 struct Writer {
@@ -30,6 +33,9 @@ struct Writer {
     raw<std::uint64_t>(s.size());
     out.write(s.data(), static_cast<std::streamsize>(s.size()));
   }
+  /// An array that versions before `since` carried: not written.
+  template <class T>
+  void retired(char /*since*/) {}
   /// History columns as whole ContactHistory records (see each_array).
   void history(const std::vector<Vec3>& spring, const std::vector<Vec3>& rolling) {
     std::vector<ContactHistory> whole(spring.size());
@@ -42,6 +48,7 @@ struct Writer {
 struct Reader {
   std::istream& in;
   const std::string& file;
+  char version = kMagic[sizeof kMagic - 1];
   [[noreturn]] void fail(const std::string& what) const { throw std::runtime_error(file + ": checkpoint: " + what); }
   template <class T>
   T raw() {
@@ -56,6 +63,13 @@ struct Reader {
     v.resize(n);
     if (n && !in.read(reinterpret_cast<char*>(v.data()), static_cast<std::streamsize>(sizeof(T) * n)))
       fail("truncated");
+  }
+  /// An array that versions before `since` carried: read and dropped.
+  template <class T>
+  void retired(char since) {
+    if (version >= since) return;
+    std::vector<T> dropped;
+    vec(dropped);
   }
   std::string str() {
     const auto n = raw<std::uint64_t>();
@@ -103,7 +117,7 @@ void each_array(Io& io, State& s) {
   io.vec(s.contacts.column_start);
   io.vec(s.contacts.column_pairs);
   io.vec(s.contacts.force_on_first);
-  io.vec(s.contacts.torque_on_first);
+  io.template retired<Vec3>('4');
   io.vec(s.contacts.torque_on_second);
   io.vec(s.wall_force);
   io.vec(s.wall_torque);
@@ -142,9 +156,10 @@ Checkpoint read_checkpoint(const std::filesystem::path& file) {
   char magic[sizeof kMagic];
   if (!in.read(magic, sizeof magic) || std::memcmp(magic, kMagic, sizeof kMagic - 1) != 0)
     r.fail("not a regolith checkpoint");
-  if (magic[sizeof magic - 1] != kMagic[sizeof kMagic - 1])
-    r.fail(std::string("a checkpoint of version ") + magic[sizeof magic - 1] + "; this build reads version " +
-           kMagic[sizeof kMagic - 1] + " only (rerun the scenario from the start)");
+  r.version = magic[sizeof magic - 1];
+  if (r.version < kOldestVersion || r.version > kMagic[sizeof kMagic - 1])
+    r.fail(std::string("a checkpoint of version ") + r.version + "; this build reads versions " + kOldestVersion +
+           " to " + kMagic[sizeof kMagic - 1] + " (rerun the scenario from the start)");
   if (r.raw<std::uint32_t>() != kByteOrderMark) r.fail("written on a machine of another byte order");
   if (r.raw<std::uint32_t>() != sizeof(Vec3) || r.raw<std::uint32_t>() != sizeof(ContactHistory))
     r.fail("written by a build with another data layout");

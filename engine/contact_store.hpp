@@ -45,12 +45,13 @@ struct ContactStore {
   std::vector<ContactId> column_start;
   std::vector<ContactId> column_pairs;
 
-  /// Outputs of the pair pass, one slot per pair: the force on `first` (second
-  /// gets minus it) and the torque on each element's clump about the clump's
-  /// centre of mass, so a clump's sums need neither its elements' positions nor
-  /// a pass per element.
+  /// Outputs of the pair pass, one slot per pair, for the column sums: the
+  /// force on `first` (second gets minus it) and the torque on second's clump
+  /// about the clump's centre of mass, so a clump's sums need neither its
+  /// elements' positions nor a pass per element. The torque on first's clump
+  /// has no slot: the pair pass sums each clump's rows as it goes (RowSums in
+  /// kernels/pair_force_pass.hpp).
   std::vector<Vec3> force_on_first;
-  std::vector<Vec3> torque_on_first;
   std::vector<Vec3> torque_on_second;
   /// 1 where the pair's outputs or history may hold something other than zero.
   /// Most candidates stay apart for many steps (two thirds of them in a settled

@@ -9,8 +9,8 @@ namespace {
 
 std::size_t contact_bytes(const ContactStore& c) {
   return reserved_bytes(c.first, c.second, c.image_shift, c.image_key, c.tangential_spring, c.rolling_torque,
-                        c.row_start, c.column_start, c.column_pairs, c.force_on_first, c.torque_on_first,
-                        c.torque_on_second, c.slots_live);
+                        c.row_start, c.column_start, c.column_pairs, c.force_on_first, c.torque_on_second,
+                        c.slots_live);
 }
 
 std::size_t wall_slot_bytes(const WallSlotList& w) {

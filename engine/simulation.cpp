@@ -335,12 +335,17 @@ void Simulation::update_wall_activity() {
   }
 }
 
+void Simulation::pair_pass(double dt, bool keep_element_sums) {
+  model_->pair_pass(
+      exec_, body_view(), params_.contact, dt, contacts_,
+      RowSums{ClumpRanges{clumps_.first_element, clumps_.element_count}, clumps_.force, clumps_.torque,
+              element_sums(keep_element_sums, elements_.force), element_sums(keep_element_sums, elements_.torque)});
+}
+
 void Simulation::compute_contact_forces(double elapsed) {
-  const BodyView body = body_view();
-  const double dt = elapsed;
-  model_->pair_pass(exec_, body, params_.contact, dt, contacts_);
+  pair_pass(elapsed, true);
   update_wall_activity();
-  wall_passes(body, dt);
+  wall_passes(body_view(), elapsed);
 }
 
 void Simulation::compute_forces(double elapsed) {
@@ -409,15 +414,15 @@ void Simulation::step(std::size_t count) {
       rebuild_contacts();
       lap(timings_.rebuild);
     }
-    model_->pair_pass(exec_, body_view(), params_.contact, dt, contacts_);
+    // Element sums are written on the call's last step only: the clump sums
+    // take them from registers, and only a caller reads them.
+    const bool keep_sums = k + 1 == count;
+    pair_pass(dt, keep_sums);
     update_wall_activity();
     lap(timings_.pairs);
     // Wall contacts, sums to elements and clumps and the closing half kick in
     // one pass over clumps for the built-in models; otherwise the wall passes,
     // then the sums and the kick.
-    // Element sums are written on the call's last step only: the clump sums
-    // take them from registers, and only a caller reads them.
-    const bool keep_sums = k + 1 == count;
     const bool fused = finish_step<LinearSpringDashpot>(dt, keep_sums) ||
                        finish_step<LinearWithTerms<true, false>>(dt, keep_sums) ||
                        finish_step<LinearWithTerms<false, true>>(dt, keep_sums) ||

@@ -143,6 +143,9 @@ class Simulation {
   void compute_forces(double elapsed);
   /// The pair and wall passes of compute_forces, without the sums to elements and clumps.
   void compute_contact_forces(double elapsed);
+  /// The pair pass, its rows' sums left in the clumps' (and, if kept, the
+  /// elements') force and torque for the sums to go on from.
+  void pair_pass(double dt, bool keep_element_sums);
   /// Marks walls active or removed at time_, releasing the history of a wall just removed.
   void update_wall_activity();
   void set_clump_margins();

@@ -5,9 +5,18 @@
 
 #include "engine/types.hpp"
 
+#include <cstdint>
 #include <span>
 
 namespace regolith {
+
+/// Each clump's elements, contiguous and in clump order: clump c owns elements
+/// [first_element[c], first_element[c] + element_count[c]), so its pairs'
+/// rows are one run of the contact list.
+struct ClumpRanges {
+  std::span<const ElementId> first_element;
+  std::span<const std::uint32_t> element_count;
+};
 
 struct BodyView {
   std::span<const Vec3> element_position;

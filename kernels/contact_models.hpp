@@ -50,7 +50,7 @@ struct ContactModelEntry {
   bool uses_rolling_friction;
   bool uses_cohesion;
   bool keeps_rolling_torque;
-  void (*pair_pass)(const Executor&, const BodyView&, const ContactParams&, double, ContactStore&);
+  void (*pair_pass)(const Executor&, const BodyView&, const ContactParams&, double, ContactStore&, const RowSums&);
   void (*wall_pass)(const Executor&, const BodyView&, std::span<const Wall>, std::span<const std::uint8_t>,
                     const ContactParams&, double, const WallSlots&);
 };

@@ -204,8 +204,7 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
   else
     fresh.rolling_torque.clear();
   const bool merge_rolling = fresh.keeps_rolling_torque && previous.keeps_rolling_torque;
-  for (auto* out : {&fresh.force_on_first, &fresh.torque_on_first, &fresh.torque_on_second})
-    size_for_overwrite(*out, pairs);
+  for (auto* out : {&fresh.force_on_first, &fresh.torque_on_second}) size_for_overwrite(*out, pairs);
   size_for_overwrite(fresh.slots_live, pairs);
 
   const bool have_previous = previous.row_start.size() == n + 1;
@@ -231,7 +230,6 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
         // Zero until the next pair pass writes them (in this parallel pass, not
         // a serial fill: a rebuild can come every few steps).
         fresh.force_on_first[p].setZero();
-        fresh.torque_on_first[p].setZero();
         fresh.torque_on_second[p].setZero();
         // A carried history is released by the next pass if the pair is apart.
         fresh.slots_live[p] = same ? 1 : 0;

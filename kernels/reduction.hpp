@@ -1,11 +1,15 @@
 // Deterministic reductions: pair and wall slots to per-clump force and torque
 // about the centre of mass, in a fixed order (the clump's rows, then its
 // columns, then each element's walls in wall order), and per-element sums for
-// callers that read them. No atomics; bitwise identical for any thread count.
+// callers that read them. The rows' part is the pair pass's (RowSums in
+// kernels/pair_force_pass.hpp): it sums them as it goes, so that no pair keeps
+// a slot for the torque on its first element; the sums here go on from there.
+// No atomics; bitwise identical for any thread count.
 #pragma once
 
 #include "engine/contact_store.hpp"
 #include "engine/parallel.hpp"
+#include "kernels/body_view.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -33,16 +37,11 @@ inline void add_element_walls(const WallForces& walls, std::size_t e, Vec3& f, V
     }
 }
 
-/// The pair slots of the elements [first, last) (one clump, or one element) added to f and t:
-/// their rows in list order, then their columns in column order. The pair pass
-/// writes each torque about the clump's centre of mass, so the clump's pairs
-/// are two contiguous runs of slots summed in registers, whatever their elements.
-inline void add_pairs_of_elements(const ContactStore& contacts, ElementId first, ElementId last, Vec3& f, Vec3& t) {
-  const ContactId row_end = contacts.row_start[last];
-  for (ContactId p = contacts.row_start[first]; p < row_end; ++p) {
-    f += contacts.force_on_first[p];
-    t += contacts.torque_on_first[p];
-  }
+/// The column slots of the elements [first, last) (one clump, or one element)
+/// added to f and t in column order: the force on `second` is minus the slot's,
+/// the torque about second's clump centre is its own slot. A clump's columns are
+/// one contiguous run of column entries, whatever its elements.
+inline void add_columns_of_elements(const ContactStore& contacts, ElementId first, ElementId last, Vec3& f, Vec3& t) {
   const ContactId column_end = contacts.column_start[last];
   for (ContactId q = contacts.column_start[first]; q < column_end; ++q) {
     const ContactId p = contacts.column_pairs[q];
@@ -51,20 +50,18 @@ inline void add_pairs_of_elements(const ContactStore& contacts, ElementId first,
   }
 }
 
-struct ClumpRanges {
-  std::span<const ElementId> first_element;
-  std::span<const std::uint32_t> element_count;
-};
-
 /// Per clump, the force and torque about its centre of mass from its pairs and
-/// walls, in the fixed order of add_pairs_of_elements then each element's walls; then
+/// walls: on entry clump_force and clump_torque hold the sums of its rows (the
+/// pair pass's RowSums), to which its columns (add_columns_of_elements) and then
+/// each element's walls are added; then
 /// after(c) for each clump once its force and torque are known (e.g. the
 /// closing half kick). element_walls(e, f, t), if given, adds element e's wall
 /// contacts to f and t in wall order instead of reading the wall slots (the wall
 /// pass done in place); it is called for the elements that have slots only.
-/// element_force and element_torque, unless empty, receive each element's sums
-/// (the torque about the element's own centre); the clump sums do not depend on
-/// them, so a step whose element sums nobody reads leaves them out.
+/// element_force and element_torque, unless empty, hold each element's row sums
+/// on entry (torques about its clump's centre) and receive its whole sums (the
+/// torque about the element's own centre); the clump sums do not depend on them,
+/// so a step whose element sums nobody reads leaves them out.
 template <class After, class ElementWalls = std::nullptr_t>
 void reduce_to_clumps_fused(const Executor& exec, const ContactStore& contacts, const WallForces& walls,
                             std::span<const Vec3> element_position, std::span<const Vec3> clump_position,
@@ -76,11 +73,11 @@ void reduce_to_clumps_fused(const Executor& exec, const ContactStore& contacts, 
   const bool keep_element_sums = !element_force.empty();
   exec.for_range(clump_force.size(), 256, [&](std::size_t begin, std::size_t end) {
     for (std::size_t c = begin; c < end; ++c) {
-      Vec3 f = Vec3::Zero();
-      Vec3 t = Vec3::Zero();
+      Vec3 f = clump_force[c];
+      Vec3 t = clump_torque[c];
       const ElementId first = ranges.first_element[c];
       const ElementId last = first + ranges.element_count[c];
-      add_pairs_of_elements(contacts, first, last, f, t);
+      add_columns_of_elements(contacts, first, last, f, t);
       for (ElementId e = first; e < last; ++e) {
         const bool near_wall = walls.start[e] != walls.start[e + 1];
         if (!near_wall && !keep_element_sums) continue;
@@ -98,9 +95,9 @@ void reduce_to_clumps_fused(const Executor& exec, const ContactStore& contacts, 
         }
         if (keep_element_sums) {
           // The element's own pairs, their torques moved from the clump's centre to the element's.
-          Vec3 pair_force = Vec3::Zero();
-          Vec3 pair_torque = Vec3::Zero();
-          add_pairs_of_elements(contacts, e, e + 1, pair_force, pair_torque);
+          Vec3 pair_force = element_force[e];
+          Vec3 pair_torque = element_torque[e];
+          add_columns_of_elements(contacts, e, e + 1, pair_force, pair_torque);
           element_force[e] = pair_force + wall_force;
           element_torque[e] = pair_torque - lever.cross(pair_force) + wall_torque;
         }

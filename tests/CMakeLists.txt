@@ -27,7 +27,8 @@ set(REGOLITH_TEST_TOPICS
     test_step_allocation
     test_wall_slot_list
     test_step_timings
-    test_rotation_matrix)
+    test_rotation_matrix
+    test_row_sums)
 
 foreach(topic IN LISTS REGOLITH_TEST_TOPICS)
   add_executable(${topic} ${topic}.cpp)

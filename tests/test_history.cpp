@@ -173,7 +173,6 @@ TEST(History, ApartPairsHoldZeroSlotsAndNoSpring) {
       if (touching[pair]) continue;
       ++apart_checked;
       ASSERT_EQ(c.force_on_first[pair], Vec3::Zero()) << "step " << k << " pair " << pair;
-      ASSERT_EQ(c.torque_on_first[pair], Vec3::Zero()) << "step " << k << " pair " << pair;
       ASSERT_EQ(c.torque_on_second[pair], Vec3::Zero()) << "step " << k << " pair " << pair;
       ASSERT_EQ(c.tangential_spring[pair], Vec3::Zero()) << "step " << k << " pair " << pair;
       if (sim.rebuilds() == rebuilds && touching_before.size() == c.size() && touching_before[pair]) ++partings;

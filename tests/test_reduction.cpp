@@ -1,9 +1,12 @@
-// The clump sums (each clump's pair slots, its rows then its columns, then its
-// elements' walls) and the element sums they can write beside them, against a
+// The clump sums (each clump's rows, then its columns, then its elements'
+// walls) and the element sums they can write beside them, against a
 // brute-force reference that visits every pair and wall slot once in list
 // order; bitwise the same for any thread count, and the same clump sums whether
-// or not the element sums are written. The pair slots hold torques about the
-// clumps' centres of mass, the wall slots torques about the element centres.
+// or not the element sums are written. The rows' sums are the pair pass's
+// (RowSums); here the test sums them from its own per-pair torques, as the pair
+// pass would, and the reduction goes on from them. The pair slots hold torques
+// about the clumps' centres of mass, the wall slots torques about the element
+// centres.
 #include "kernels/reduction.hpp"
 
 #include <gtest/gtest.h>
@@ -24,6 +27,7 @@ struct Specimen {
   std::vector<Vec3> element_position;
   std::vector<Vec3> clump_position;
   ContactStore contacts;
+  std::vector<Vec3> torque_on_first;      // per pair: what the pair pass sums in its rows
   std::vector<std::uint32_t> wall_start;  // element e's wall slots: [wall_start[e], wall_start[e+1])
   std::vector<std::uint32_t> wall_of;
   std::vector<Vec3> wall_force;
@@ -66,7 +70,7 @@ Specimen make_specimen(const std::vector<std::uint32_t>& sizes, std::uint64_t se
       c.second.push_back(j);
       const bool apart = std::uniform_int_distribution<int>(0, 2)(rng) == 0;
       c.force_on_first.push_back(apart ? Vec3::Zero() : random_vector(rng));
-      c.torque_on_first.push_back(apart ? Vec3::Zero() : random_vector(rng));
+      s.torque_on_first.push_back(apart ? Vec3::Zero() : random_vector(rng));
       c.torque_on_second.push_back(apart ? Vec3::Zero() : random_vector(rng));
     }
     c.row_start.push_back(static_cast<ContactId>(c.first.size()));
@@ -118,11 +122,11 @@ Sums brute_force(const Specimen& s) {
     const ElementId j = c.second[p];
     const Vec3& f = c.force_on_first[p];
     out.clump_force[owner[i]] += f;
-    out.clump_torque[owner[i]] += c.torque_on_first[p];
+    out.clump_torque[owner[i]] += s.torque_on_first[p];
     out.clump_force[owner[j]] -= f;
     out.clump_torque[owner[j]] += c.torque_on_second[p];
     out.element_force[i] += f;
-    out.element_torque[i] += c.torque_on_first[p] - lever(i).cross(f);
+    out.element_torque[i] += s.torque_on_first[p] - lever(i).cross(f);
     out.element_force[j] -= f;
     out.element_torque[j] += c.torque_on_second[p] + lever(j).cross(f);
   }
@@ -142,6 +146,27 @@ Sums fused_pass(const Specimen& s, int threads, bool element_sums) {
   const std::size_t n = element_sums ? s.element_position.size() : 0;
   Sums out{std::vector<Vec3>(n), std::vector<Vec3>(n), std::vector<Vec3>(s.first_element.size()),
            std::vector<Vec3>(s.first_element.size()), std::vector<std::size_t>(s.first_element.size(), 0)};
+  // The rows' sums, per clump and per element, in list order from +0.
+  const ContactStore& pairs = s.contacts;
+  for (std::size_t k = 0; k < s.first_element.size(); ++k) {
+    Vec3 f = Vec3::Zero();
+    Vec3 t = Vec3::Zero();
+    const ElementId first = s.first_element[k];
+    for (ContactId p = pairs.row_start[first]; p < pairs.row_start[first + s.element_count[k]]; ++p) {
+      f += pairs.force_on_first[p];
+      t += s.torque_on_first[p];
+    }
+    out.clump_force[k] = f;
+    out.clump_torque[k] = t;
+  }
+  for (std::size_t e = 0; e < n; ++e) {
+    out.element_force[e] = Vec3::Zero();
+    out.element_torque[e] = Vec3::Zero();
+    for (ContactId p = pairs.row_start[e]; p < pairs.row_start[e + 1]; ++p) {
+      out.element_force[e] += pairs.force_on_first[p];
+      out.element_torque[e] += s.torque_on_first[p];
+    }
+  }
   std::vector<Vec3> seen_force(s.first_element.size());
   reduce_to_clumps_fused(exec, s.contacts, s.walls(), s.element_position, s.clump_position,
                          ClumpRanges{s.first_element, s.element_count}, out.element_force, out.element_torque,
