@@ -60,9 +60,11 @@ void BM_NeighborBuild(benchmark::State& state, BedKind kind) {
   const Executor exec(threads);
   const NeighborInput in{sim.elements().position, sim.elements().radius, sim.elements().owner, sim.clumps().image};
   CellGrid grid;
+  PairHistory history;
+  keep_pairs_with_history(exec, sim.contacts(), sim.elements().owner, sim.clumps().image, history);
   ContactStore fresh;
   for (auto _ : state) {
-    build_contact_list(exec, in, sim.periodic_box(), sim.skin(), grid, sim.contacts(), fresh);
+    build_contact_list(exec, in, sim.periodic_box(), sim.skin(), grid, history, fresh);
     benchmark::DoNotOptimize(fresh.first.data());
   }
   state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * sim.elements().size()));

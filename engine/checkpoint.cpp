@@ -11,9 +11,11 @@
 namespace regolith {
 namespace {
 
-constexpr char kMagic[8] = {'R', 'G', 'L', 'C', 'K', 'P', 'T', '4'};
-// Version 3 is read too: it has one more array, the pairs' torques on their
-// first elements' clumps, which the pair pass now sums without a slot.
+constexpr char kMagic[8] = {'R', 'G', 'L', 'C', 'K', 'P', 'T', '5'};
+// Versions 3 and 4 are read too. They have arrays since dropped: the pairs'
+// image keys (before 5; derived from the shifts and the clumps' image counts)
+// and their torques on their first elements' clumps (before 4; the pair pass
+// sums those without a slot).
 constexpr char kOldestVersion = '3';
 constexpr std::uint32_t kByteOrderMark = 0x01020304u;
 
@@ -111,7 +113,7 @@ void each_array(Io& io, State& s) {
   io.vec(s.contacts.first);
   io.vec(s.contacts.second);
   io.vec(s.contacts.image_shift);
-  io.vec(s.contacts.image_key);
+  io.template retired<Image>('5');
   io.history(s.contacts.tangential_spring, s.contacts.rolling_torque);
   io.vec(s.contacts.row_start);
   io.vec(s.contacts.column_start);

@@ -1,8 +1,9 @@
 // Structure-of-arrays store of candidate contacts (element pairs within the
 // Verlet cut-off), rebuilt by kernels/neighbor_list and read by the force pass.
 // A pair is kept once, with first < second. Rows are contiguous by `first` and
-// sorted by (second, image_key) inside a row, which is what lets contact history
-// be matched across rebuilds by a merge of sorted keys.
+// sorted by (second, image shift) inside a row, which is the order of (second,
+// image key) that lets contact history be matched across rebuilds by a merge of
+// sorted keys (kernels/neighbor_list.hpp: image_key).
 #pragma once
 
 #include "engine/types.hpp"
@@ -26,11 +27,6 @@ struct ContactStore {
   std::vector<ImageShift> image_shift;
   /// The box length along each periodic axis, 0 along open ones.
   Vec3 period = Vec3::Zero();
-  /// Relative periodic image of the pair in unwrapped coordinates. Invariant when
-  /// a clump is wrapped back into the box, so it keys history together with the
-  /// element ids: a pair touching directly and through an image at once holds
-  /// two contacts with two histories.
-  std::vector<Image> image_key;
   /// Contact history, one column per quantity: the tangential spring of every
   /// pair, and the rolling torque only where the model keeps one
   /// (`keeps_rolling_torque`; the column is empty otherwise, which saves

@@ -8,9 +8,8 @@ namespace regolith {
 namespace {
 
 std::size_t contact_bytes(const ContactStore& c) {
-  return reserved_bytes(c.first, c.second, c.image_shift, c.image_key, c.tangential_spring, c.rolling_torque,
-                        c.row_start, c.column_start, c.column_pairs, c.force_on_first, c.torque_on_second,
-                        c.slots_live);
+  return reserved_bytes(c.first, c.second, c.image_shift, c.tangential_spring, c.rolling_torque, c.row_start,
+                        c.column_start, c.column_pairs, c.force_on_first, c.torque_on_second, c.slots_live);
 }
 
 std::size_t wall_slot_bytes(const WallSlotList& w) {
@@ -30,7 +29,7 @@ MemoryUse Simulation::memory_use() const {
                      c.force, c.torque, c.fixed, c.shape, c.first_element, c.element_count, c.image, clump_margin_);
   m.walls = wall_slot_bytes(wall_slots_) + wall_slot_bytes(spare_wall_slots_) + reserved_bytes(wall_active_);
   m.contacts = contact_bytes(contacts_);
-  m.spare_contacts = contact_bytes(previous_history_);
+  m.spare_contacts = previous_history_.reserved();
   m.grid = grid_.reserved();
   return m;
 }

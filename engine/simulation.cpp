@@ -277,18 +277,19 @@ void Simulation::set_clump_margins() {
     reach_radius_[e] = elements_.radius[e] + clump_margin_[elements_.owner[e]] + 0.5 * neck_reach_;
 }
 
-void Simulation::rebuild_contacts() {
+void Simulation::rebuild_contacts(bool wrap_first) {
   // Positions are not wrapped back into the periodic box here: the search bins
   // each element into it, and pairs carry the image shift. Wrapping at a
   // rebuild would round a clump's position at a moment that depends on the skin
   // and the margins, and so make the results depend on them; unwrapped, the
   // schedule of rebuilds changes nothing but the run time (wrap_into_box has a
   // trigger of its own).
+  // The list is rebuilt in place, its history merged from a copy of the pairs
+  // that carry one, keyed by the image counts the list was built with.
+  keep_pairs_with_history(exec_, contacts_, elements_.owner, clumps_.image, previous_history_);
+  if (wrap_first) wrap_into_box();
   set_clump_margins();
   const NeighborInput in{elements_.position, reach_radius_, elements_.owner, clumps_.image};
-  // The list is rebuilt in place, its history merged from a copy of the pairs
-  // that carry one.
-  keep_pairs_with_history(exec_, contacts_, previous_history_);
   build_contact_list(exec_, in, box_, 0.0, grid_, previous_history_, contacts_);
   position_at_rebuild_ = elements_.position;
   build_wall_slots();
@@ -409,9 +410,8 @@ void Simulation::step(std::size_t count) {
     time_ = static_cast<double>(steps_ + 1) * dt;
     lap(timings_.integrate);
     const bool drifted_far = moved.beyond >= 0.0;
-    if (drifted_far) wrap_into_box();
     if (drifted_far || list_may_be_stale(moved)) {
-      rebuild_contacts();
+      rebuild_contacts(drifted_far);
       lap(timings_.rebuild);
     }
     // Element sums are written on the call's last step only: the clump sums

@@ -135,9 +135,12 @@ class Simulation {
 
  private:
   void validate() const;
-  void rebuild_contacts();
+  /// The list rebuilt, its history carried over; with `wrap_first`, after
+  /// wrap_into_box (the history is taken before the wrap, whose image counts
+  /// the old list's keys were built with).
+  void rebuild_contacts(bool wrap_first = false);
   /// Every clump moved to its image inside the periodic box (image counts kept);
-  /// only when one has drifted beyond drift_lo_/drift_hi_, then the list is rebuilt.
+  /// only when one has drifted beyond drift_lo_/drift_hi_, inside a rebuild.
   void wrap_into_box();
   /// Forces at the current state; elapsed is the time since the previous evaluation (what contact springs integrate).
   void compute_forces(double elapsed);
@@ -177,7 +180,7 @@ class Simulation {
   ContactStore contacts_;
   // The pairs of the last list that carried history, as the next rebuild's
   // merge reads them (keep_pairs_with_history).
-  ContactStore previous_history_;
+  PairHistory previous_history_;
   CellGrid grid_;
   std::vector<Vec3> position_at_rebuild_;
   // How far stored clump centres may drift before wrap_into_box (DriftLimits).

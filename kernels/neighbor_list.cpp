@@ -124,7 +124,12 @@ void bin_elements(const NeighborInput& in, const PeriodicBox& box, double min_ce
   }
 }
 
-void keep_pairs_with_history(const Executor& exec, const ContactStore& list, ContactStore& history) {
+std::size_t PairHistory::reserved() const {
+  return reserved_bytes(row_start, second, image_key, tangential_spring, rolling_torque);
+}
+
+void keep_pairs_with_history(const Executor& exec, const ContactStore& list, std::span<const ClumpId> owner,
+                             std::span<const Image> clump_image, PairHistory& history) {
   const std::size_t n = list.row_start.empty() ? 0 : list.row_start.size() - 1;
   const bool rolling = list.keeps_rolling_torque && list.rolling_torque.size() == list.size();
   const auto carries = [&](std::size_t p) {
@@ -156,7 +161,8 @@ void keep_pairs_with_history(const Executor& exec, const ContactStore& list, Con
       for (ContactId p = list.row_start[i]; p < list.row_start[i + 1]; ++p) {
         if (!carries(p)) continue;
         history.second[k] = list.second[p];
-        history.image_key[k] = list.image_key[p];
+        history.image_key[k] =
+            image_key(list.image_shift[p], clump_image[owner[i]], clump_image[owner[list.second[p]]]);
         history.tangential_spring[k] = list.tangential_spring[p];
         if (rolling) history.rolling_torque[k] = list.rolling_torque[p];
         ++k;
@@ -167,7 +173,7 @@ void keep_pairs_with_history(const Executor& exec, const ContactStore& list, Con
 }
 
 void build_contact_list(const Executor& exec, const NeighborInput& in, const PeriodicBox& box, double skin,
-                        CellGrid& grid, const ContactStore& previous, ContactStore& fresh) {
+                        CellGrid& grid, const PairHistory& previous, ContactStore& fresh) {
   const std::size_t n = in.position.size();
   if (n >= std::numeric_limits<ElementId>::max())
     throw std::runtime_error("contact detection: too many elements (" + std::to_string(n) + ")");
@@ -197,7 +203,6 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
   size_for_overwrite(fresh.second, pairs);
   size_for_overwrite(fresh.image_shift, pairs);
   fresh.period = box.periods();
-  size_for_overwrite(fresh.image_key, pairs);
   size_for_overwrite(fresh.tangential_spring, pairs);
   if (fresh.keeps_rolling_torque)
     size_for_overwrite(fresh.rolling_torque, pairs);
@@ -220,7 +225,6 @@ void build_contact_list(const Executor& exec, const NeighborInput& in, const Per
         fresh.first[p] = static_cast<ElementId>(i);
         fresh.second[p] = c.second;
         fresh.image_shift[p] = narrow_shift(c.shift);
-        fresh.image_key[p] = c.key;
         // Merge: both rows are sorted by (second, key).
         while (old < old_end && key_less(previous.second[old], previous.image_key[old], c.second, c.key)) ++old;
         const bool same = old < old_end && !key_less(c.second, c.key, previous.second[old], previous.image_key[old]);

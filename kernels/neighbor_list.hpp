@@ -63,18 +63,43 @@ struct CellGrid : CellBins {
 /// Bins elements into cells no smaller than min_cell_size.
 void bin_elements(const NeighborInput& in, const PeriodicBox& box, double min_cell_size, CellBins& grid);
 
+/// A pair's image key: its image shift in unwrapped coordinates, the shift
+/// plus the periods its first element's clump has been wrapped by, less those
+/// of its second's. Invariant when a clump is wrapped back into the box, so it
+/// keys history together with the element ids (a pair touching directly and
+/// through an image at once holds two contacts with two histories). The list
+/// keeps no key: it follows from the shift and the clumps' image counts as
+/// they were when the list was built.
+inline Image image_key(const ImageShift& shift, const Image& first_clump_image, const Image& second_clump_image) {
+  return Image(shift[0], shift[1], shift[2]) - second_clump_image + first_clump_image;
+}
+
+/// The pairs of a contact list that carry history, as much as the merge of the
+/// next build reads: rows, second ids, image keys and histories.
+struct PairHistory {
+  std::vector<ContactId> row_start;
+  std::vector<ElementId> second;
+  std::vector<Image> image_key;
+  std::vector<Vec3> tangential_spring;
+  std::vector<Vec3> rolling_torque;  // empty unless keeps_rolling_torque
+  bool keeps_rolling_torque = true;
+
+  std::size_t size() const { return second.size(); }
+  std::size_t reserved() const;
+};
+
 /// The pairs of `list` that carry history (a tangential spring or a rolling
-/// torque other than zero) copied into `history`, as much of a list as
-/// build_contact_list reads of its `previous`: rows, second ids, image keys and
-/// histories. A pair left out would merge to zeros anyway, so a list built from
-/// `history` gets the same history as one built from `list`; `history` takes a
-/// fraction of the memory a second whole list would.
-void keep_pairs_with_history(const Executor& exec, const ContactStore& list, ContactStore& history);
+/// torque other than zero) copied into `history`, their image keys from `in`'s
+/// owners and clump image counts, which must be those the list was built with
+/// (take the copy before wrapping clumps back into the box). A pair left out
+/// would merge to zeros anyway, so a list built from `history` gets the same
+/// history as one built from the whole list, for a fraction of its memory.
+void keep_pairs_with_history(const Executor& exec, const ContactStore& list, std::span<const ClumpId> owner,
+                             std::span<const Image> clump_image, PairHistory& history);
 
 /// Builds `fresh` from the current positions: all pairs with a gap below `skin`,
-/// history copied from `previous` where (first, second, image_key) matches. Of
-/// `previous` only the rows, second ids, image keys and histories are read.
+/// history copied from `previous` where (first, second, image key) matches.
 void build_contact_list(const Executor& exec, const NeighborInput& in, const PeriodicBox& box, double skin,
-                        CellGrid& grid, const ContactStore& previous, ContactStore& fresh);
+                        CellGrid& grid, const PairHistory& previous, ContactStore& fresh);
 
 }  // namespace regolith

@@ -179,7 +179,7 @@ TEST(Determinism, ElementSumsAfterManyStepsPerCallEqualThoseOfOneStepPerCall) {
 
 // Between rebuilds the previous list keeps only what the history merge reads,
 // and only for the pairs that carry history: per pair a second id, an image key
-// and a tangential spring (40 bytes), against at least 101 in the current list;
+// and a tangential spring (40 bytes), against at least 89 in the current list;
 // growth slack is bounded. Here most candidate pairs are apart at any rebuild.
 TEST(Memory, PreviousListHoldsOnlyTheMergeKeys) {
   const Snapshot s = run(1, 1000);
@@ -190,10 +190,10 @@ TEST(Memory, PreviousListHoldsOnlyTheMergeKeys) {
   // spring alone, in both lists.
   const double merge_bytes = sizeof(ElementId) + sizeof(Image) + sizeof(Vec3);
   EXPECT_LE(static_cast<double>(s.memory.spare_contacts), 0.5 * merge_bytes * pairs + rows);
-  // ids 8, image shift 4 and key 12, spring 24, outputs 48 (the force and the
-  // torque on second's clump), transposed index 4 and the live flag 1.
-  const double list_bytes = 2 * sizeof(ElementId) + sizeof(ImageShift) + sizeof(Image) + sizeof(Vec3) +
-                            2 * sizeof(Vec3) + sizeof(ContactId) + sizeof(std::uint8_t);
+  // ids 8, image shift 4, spring 24, outputs 48 (the force and the torque on
+  // second's clump), transposed index 4 and the live flag 1; no image key.
+  const double list_bytes = 2 * sizeof(ElementId) + sizeof(ImageShift) + sizeof(Vec3) + 2 * sizeof(Vec3) +
+                            sizeof(ContactId) + sizeof(std::uint8_t);
   EXPECT_GE(static_cast<double>(s.memory.contacts), list_bytes * pairs);
   EXPECT_LE(static_cast<double>(s.memory.contacts), 1.25 * list_bytes * pairs + 3.0 * rows);
   EXPECT_EQ(s.memory.total(), s.memory.elements + s.memory.clumps + s.memory.walls + s.memory.contacts +

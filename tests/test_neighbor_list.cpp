@@ -89,11 +89,15 @@ std::map<Key, Expected> brute_force(const Cloud& c) {
   return out;
 }
 
-Key key_of(const ContactStore& s, std::size_t p) {
-  return {s.first[p], s.second[p], s.image_key[p].x(), s.image_key[p].y(), s.image_key[p].z()};
+// The list keeps no key: it follows from the shift and the image counts the
+// list was built with (those of `c` when this is called).
+Key key_of(const Cloud& c, const ContactStore& s, std::size_t p) {
+  const Image k = image_key(s.image_shift[p], c.clump_image[c.owner[s.first[p]]], c.clump_image[c.owner[s.second[p]]]);
+  return {s.first[p], s.second[p], k.x(), k.y(), k.z()};
 }
 
-void expect_well_formed(const ContactStore& s, std::size_t n) {
+void expect_well_formed(const Cloud& c, const ContactStore& s) {
+  const std::size_t n = c.position.size();
   ASSERT_EQ(s.row_start.size(), n + 1);
   ASSERT_EQ(s.column_start.size(), n + 1);
   for (std::size_t e = 0; e < n; ++e)
@@ -101,7 +105,7 @@ void expect_well_formed(const ContactStore& s, std::size_t n) {
       ASSERT_EQ(s.first[p], e);
       ASSERT_LT(s.first[p], s.second[p]);
       if (p > s.row_start[e]) {
-        ASSERT_LT(key_of(s, p - 1), key_of(s, p)) << "row not sorted by (second, key)";
+        ASSERT_LT(key_of(c, s, p - 1), key_of(c, s, p)) << "row not sorted by (second, key)";
       }
     }
   std::vector<int> seen(s.size(), 0);
@@ -117,14 +121,15 @@ void expect_well_formed(const ContactStore& s, std::size_t n) {
 CellGrid expect_matches_brute_force(const Cloud& c) {
   const Executor exec(1);
   CellGrid grid;
-  ContactStore previous, fresh;
+  PairHistory previous;
+  ContactStore fresh;
   build_contact_list(exec, c.input(), c.box, c.skin, grid, previous, fresh);
-  expect_well_formed(fresh, c.position.size());
+  expect_well_formed(c, fresh);
 
   const std::map<Key, Expected> want = brute_force(c);
   std::map<Key, std::size_t> got;
   for (std::size_t p = 0; p < fresh.size(); ++p) {
-    EXPECT_TRUE(got.emplace(key_of(fresh, p), p).second) << "duplicate candidate";
+    EXPECT_TRUE(got.emplace(key_of(c, fresh, p), p).second) << "duplicate candidate";
   }
   std::size_t missing = 0, extra = 0;
   for (const auto& [k, e] : want) {
@@ -213,13 +218,16 @@ TEST(NeighborList, HistoryFollowsKeysAcrossRebuildAndWrap) {
   Cloud c = make_cloud(400, 11);
   const Executor exec(1);
   CellGrid grid;
-  ContactStore empty, first, second;
+  PairHistory empty, history;
+  ContactStore first, second;
   build_contact_list(exec, c.input(), c.box, c.skin, grid, empty, first);
   std::map<Key, Vec3> tagged;
   for (std::size_t p = 0; p < first.size(); ++p) {
     first.tangential_spring[p] = Vec3(static_cast<double>(p) + 1.0, first.first[p], first.second[p]);
-    tagged[key_of(first, p)] = first.tangential_spring[p];
+    tagged[key_of(c, first, p)] = first.tangential_spring[p];
   }
+  // The history is taken with the image counts the list was built with.
+  keep_pairs_with_history(exec, first, c.owner, c.clump_image, history);
   // Small motion, then wrap some clumps by one period along x and z (positions
   // and image counts change together, the unwrapped geometry does not).
   std::mt19937 gen(5);
@@ -230,11 +238,11 @@ TEST(NeighborList, HistoryFollowsKeysAcrossRebuildAndWrap) {
       if (c.owner[e] == o) c.position[e] -= Vec3(c.box.length(0), 0.0, c.box.length(2));
     c.clump_image[o] += Image(1, 0, 1);
   }
-  build_contact_list(exec, c.input(), c.box, c.skin, grid, first, second);
-  expect_well_formed(second, c.position.size());
+  build_contact_list(exec, c.input(), c.box, c.skin, grid, history, second);
+  expect_well_formed(c, second);
   std::size_t carried = 0, fresh_pairs = 0;
   for (std::size_t p = 0; p < second.size(); ++p) {
-    const auto it = tagged.find(key_of(second, p));
+    const auto it = tagged.find(key_of(c, second, p));
     if (it != tagged.end()) {
       EXPECT_EQ(second.tangential_spring[p], it->second);
       ++carried;
@@ -250,18 +258,22 @@ TEST(NeighborList, HistoryFollowsKeysAcrossRebuildAndWrap) {
 }
 
 // The rebuild merges history from a copy of only the pairs that carry one
-// (keep_pairs_with_history); it must give the same list and the same history
-// as a merge from the whole previous list, at 1 and 2 threads.
-TEST(NeighborList, HistoryFromThePairsWithHistoryEqualsHistoryFromTheWholeList) {
+// (keep_pairs_with_history): each pair of the new list must get the spring of
+// the old pair with its key if that one carried a spring, and zero otherwise,
+// at 1 and 2 threads.
+TEST(NeighborList, HistoryFromThePairsWithHistoryGoesToThePairsOfTheSameKey) {
   Cloud c = make_cloud(5000, 13);  // two chunks of rows
   CellGrid grid;
-  ContactStore empty, first;
+  PairHistory empty;
+  ContactStore first;
   build_contact_list(Executor(1), c.input(), c.box, c.skin, grid, empty, first);
   // Every third pair carries a spring; the others none.
   std::size_t with_history = 0;
+  std::map<Key, Vec3> tagged;
   for (std::size_t p = 0; p < first.size(); ++p)
     if (p % 3 == 0) {
       first.tangential_spring[p] = Vec3(static_cast<double>(p) + 1.0, -2.0, 0.5);
+      tagged[key_of(c, first, p)] = first.tangential_spring[p];
       ++with_history;
     }
   std::mt19937 gen(8);
@@ -269,24 +281,26 @@ TEST(NeighborList, HistoryFromThePairsWithHistoryEqualsHistoryFromTheWholeList) 
     x += Vec3(uniform(gen, -1.0, 1.0), uniform(gen, -1.0, 1.0), uniform(gen, -1.0, 1.0)) * 0.2 * c.skin;
   for (int threads : {1, 2}) {
     const Executor exec(threads);
-    ContactStore history, from_whole, from_history;
-    keep_pairs_with_history(exec, first, history);
-    EXPECT_EQ(history.second.size(), with_history);
+    PairHistory history;
+    ContactStore rebuilt;
+    keep_pairs_with_history(exec, first, c.owner, c.clump_image, history);
+    EXPECT_EQ(history.size(), with_history);
     EXPECT_EQ(history.row_start.size(), first.row_start.size());
     for (std::size_t p = 0, k = 0; p < first.size(); ++p)
       if (p % 3 == 0) {
         ASSERT_EQ(history.tangential_spring[k], first.tangential_spring[p]);
         ASSERT_EQ(history.second[k], first.second[p]);
+        const Key key = key_of(c, first, p);
+        ASSERT_EQ(history.image_key[k], Image(std::get<2>(key), std::get<3>(key), std::get<4>(key)));
         ++k;
       }
-    build_contact_list(exec, c.input(), c.box, c.skin, grid, first, from_whole);
-    build_contact_list(exec, c.input(), c.box, c.skin, grid, history, from_history);
-    ASSERT_EQ(from_whole.size(), from_history.size());
-    EXPECT_EQ(from_whole.second, from_history.second);
+    build_contact_list(exec, c.input(), c.box, c.skin, grid, history, rebuilt);
     std::size_t carried = 0;
-    for (std::size_t p = 0; p < from_whole.size(); ++p) {
-      ASSERT_EQ(from_whole.tangential_spring[p], from_history.tangential_spring[p]) << "pair " << p;
-      carried += from_whole.tangential_spring[p].isZero(0.0) ? 0 : 1;
+    for (std::size_t p = 0; p < rebuilt.size(); ++p) {
+      const auto it = tagged.find(key_of(c, rebuilt, p));
+      const Vec3 want = it == tagged.end() ? Vec3(Vec3::Zero()) : it->second;
+      ASSERT_EQ(rebuilt.tangential_spring[p], want) << "pair " << p;
+      carried += it == tagged.end() ? 0 : 1;
     }
     EXPECT_GT(carried, with_history / 2);
   }
@@ -294,7 +308,8 @@ TEST(NeighborList, HistoryFromThePairsWithHistoryEqualsHistoryFromTheWholeList) 
 
 void expect_same_list_for_one_and_two_threads(const Cloud& c) {
   CellGrid g1, g2;
-  ContactStore empty, one, two;
+  PairHistory empty;
+  ContactStore one, two;
   build_contact_list(Executor(1), c.input(), c.box, c.skin, g1, empty, one);
   build_contact_list(Executor(2), c.input(), c.box, c.skin, g2, empty, two);
   ASSERT_EQ(one.size(), two.size());
@@ -303,7 +318,6 @@ void expect_same_list_for_one_and_two_threads(const Cloud& c) {
   EXPECT_EQ(one.row_start, two.row_start);
   EXPECT_EQ(one.column_pairs, two.column_pairs);
   for (std::size_t p = 0; p < one.size(); ++p) {
-    ASSERT_EQ(one.image_key[p], two.image_key[p]);
     ASSERT_EQ(one.image_shift[p], two.image_shift[p]);
   }
 }

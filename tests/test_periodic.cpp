@@ -9,7 +9,9 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace regolith::test {
@@ -130,7 +132,8 @@ TEST(Periodic, PairTouchingDirectlyAndThroughImageHoldsTwoContacts) {
   const Simulation& sim = d.q.sim;
   const std::vector<std::size_t> pair = contacts_between(sim, 0, 1);
   ASSERT_EQ(pair.size(), 2u);
-  EXPECT_NE(sim.contacts().image_key[pair[0]], sim.contacts().image_key[pair[1]]);
+  // The same two elements: the images differ by their shifts (and so their keys).
+  EXPECT_NE(sim.contacts().image_shift[pair[0]], sim.contacts().image_shift[pair[1]]);
   EXPECT_EQ(sim.touching_pairs(), 2u);
   for (std::size_t p : pair) {
     // The image offset brings element 1 to 1.9 R from element 0, one way or the other.
@@ -250,6 +253,53 @@ TEST(Periodic, DoubleImageContactsWithOppositeSlidingKeepTheirOwnHistories) {
   EXPECT_GE(sim.rebuilds(), 1000u);
   EXPECT_LT(sim.clumps().angular_velocity[0].z(), 0.99 * DoubleImage::vt / DoubleImage::r)
       << "the springs should brake the spin";
+}
+
+// The same double contact drifting fast along the periodic axis, so that the
+// clumps run 32 periods out and are wrapped back into the box (image counts
+// kept). The list keeps no image keys: the history is keyed at the rebuild
+// from the shifts and the image counts the list was built with, before the
+// wrap. Each spring must follow the run without the drift through the wraps
+// (rounding apart: the positions differ in magnitude); a history keyed after
+// the wrap would restart from zero.
+TEST(Periodic, DoubleImageHistoriesFollowTheirContactsThroughWrapsIntoTheBox) {
+  // Sphere 1 slides past sphere 0 and its image: both springs stay stretched.
+  DoubleImage still;
+  DoubleImage drifting(Vec3(DoubleImage::vt, 0.0, 0.0), Vec3::Zero(), Vec3(0.0, 20.0, 0.0));
+  Simulation& a = still.q.sim;
+  Simulation& b = drifting.q.sim;
+  int wraps = 0;
+  double spring_at_wraps = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3000; ++k) {
+    const Image before = b.clumps().image[0];
+    a.step();
+    b.step();
+    const bool wrapped = b.clumps().image[0] != before;
+    wraps += wrapped;
+    const std::vector<std::size_t> pa = contacts_between(a, 0, 1);
+    const std::vector<std::size_t> pb = contacts_between(b, 0, 1);
+    ASSERT_EQ(pa.size(), 2u);
+    ASSERT_EQ(pb.size(), 2u);
+    // The two contacts by the sign of their image offsets, the same in both runs.
+    const auto by_side = [](const Simulation& sim, std::vector<std::size_t> pair) {
+      const auto y = [&](std::size_t p) {
+        return sim.elements().position[1].y() + sim.contacts().image_offset(p).y() - sim.elements().position[0].y();
+      };
+      if (y(pair[0]) > y(pair[1])) std::swap(pair[0], pair[1]);
+      return pair;
+    };
+    const std::vector<std::size_t> qa = by_side(a, pa);
+    const std::vector<std::size_t> qb = by_side(b, pb);
+    for (int side = 0; side < 2; ++side) {
+      const Vec3& sa = a.contacts().tangential_spring[qa[side]];
+      const Vec3& sb = b.contacts().tangential_spring[qb[side]];
+      ASSERT_LT((sa - sb).norm(), 1e-6 * sa.norm() + 1e-18) << "step " << k << " side " << side;
+      if (wrapped) spring_at_wraps = std::min(spring_at_wraps, sa.norm());
+    }
+  }
+  std::printf("%d wraps; the smallest spring at a wrap %.3g m\n", wraps, spring_at_wraps);
+  EXPECT_GE(wraps, 1) << "the drift should take the clumps out far enough to be wrapped back";
+  EXPECT_GT(spring_at_wraps, 1e-10) << "the springs should be stretched when the clumps are wrapped";
 }
 
 // A slab one grain thick along a periodic y axis under gravity on a floor:
