@@ -197,28 +197,48 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
     for (; q < extra.size() && extra[q].first == a; ++q) *to++ = extra[q].second;
   }
 
-  // Each element against the elements of its clump's nearby clumps.
+  // Each element against the elements of its clump's nearby clumps. A clump's
+  // elements are consecutive, so each nearby clump's shifted bound, range and
+  // keys are worked out once per clump (in `nearby`), not once per element.
+  struct NearbyClump {
+    Vec3 offset;  // image offset of its stored positions
+    Vec3 centre;  // its bound's centre, shifted
+    double bound;
+    ElementId first;
+    ElementId last;
+    Image key;
+    Image shift;
+  };
   exec.for_each(rows.found.size(), 1, [&](std::size_t chunk) {
     auto& out = rows.found[chunk];
     auto& lens = rows.row_len[chunk];
     const std::size_t begin = chunk * kCandidateChunk;
     const std::size_t end = std::min(n, begin + kCandidateChunk);
+    std::vector<NearbyClump> nearby;
+    ClumpId nearby_of = 0;
     for (std::size_t i = begin; i < end; ++i) {
       const ClumpId a = in.owner[i];
+      if (i == begin || a != nearby_of) {
+        nearby.clear();
+        for (std::uint32_t q = grid.near_start[a]; q < grid.near_start[a + 1]; ++q) {
+          const auto [b, shift] = grid.near[q];
+          const Vec3 offset = box.offset(shift);
+          nearby.push_back({offset, grid.clump_centre[b] + offset, grid.clump_bound[b], grid.clump_first[b],
+                            grid.clump_first[b] + grid.clump_count[b], shift - in.clump_image[b] + in.clump_image[a],
+                            shift});
+        }
+        nearby_of = a;
+      }
       const Vec3 xi = in.position[i];
       const double radius_i = in.radius[i];
       const std::size_t row_begin = out.size();
-      for (std::uint32_t q = grid.near_start[a]; q < grid.near_start[a + 1]; ++q) {
-        const auto [b, shift] = grid.near[q];
-        const ElementId last = grid.clump_first[b] + grid.clump_count[b];
-        const Vec3 offset = box.offset(shift);
-        const double bound_reach = radius_i + grid.clump_bound[b] + skin;
-        if ((grid.clump_centre[b] + offset - xi).squaredNorm() >= bound_reach * bound_reach) continue;
-        const Image key = shift - in.clump_image[b] + in.clump_image[a];
-        for (ElementId j = grid.clump_first[b]; j < last; ++j) {
+      for (const NearbyClump& m : nearby) {
+        const double bound_reach = radius_i + m.bound + skin;
+        if ((m.centre - xi).squaredNorm() >= bound_reach * bound_reach) continue;
+        for (ElementId j = m.first; j < m.last; ++j) {
           const double reach = radius_i + in.radius[j] + skin;
-          if ((in.position[j] + offset - xi).squaredNorm() >= reach * reach) continue;
-          out.push_back({j, key, shift});
+          if ((in.position[j] + m.offset - xi).squaredNorm() >= reach * reach) continue;
+          out.push_back({j, m.key, m.shift});
         }
       }
       sort_row(out, row_begin);
