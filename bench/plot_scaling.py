@@ -18,7 +18,7 @@ runs = [r for r in runs if r.get("kind") == "spheres" and r.get("phase") == "set
 series = {}
 for r in runs:
     series.setdefault((r["engine"], r["threads"]), {}).setdefault(r["elements"], []).append(r["element_steps_per_s"])
-fig, ax = plt.subplots(figsize=(6, 4))
+fig, ax = plt.subplots(figsize=(8, 4))
 for (engine, threads), pts in sorted(series.items()):
     n = sorted(pts)
     ax.plot(n, [statistics.median(pts[k]) for k in n], marker="o" if engine == "regolith" else "s",
@@ -28,7 +28,8 @@ ax.set_xlabel("elements (B1 settled column)")
 ax.set_ylabel("element-steps / s")
 ax.set_title("B1 settled: throughput against size (2-core VM)")
 ax.grid(True, which="both", alpha=0.3)
-ax.legend()
+# Beside the axes, so that no point hides behind it.
+ax.legend(loc="upper left", bbox_to_anchor=(1.01, 1.0))
 fig.tight_layout()
 fig.savefig(out, dpi=120)
 print(f"wrote {out}")

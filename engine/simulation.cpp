@@ -278,12 +278,12 @@ void Simulation::set_clump_margins() {
 }
 
 void Simulation::rebuild_contacts(bool wrap_first) {
-  // Positions are not wrapped back into the periodic box here: the search bins
-  // each element into it, and pairs carry the image shift. Wrapping at a
-  // rebuild would round a clump's position at a moment that depends on the skin
-  // and the margins, and so make the results depend on them; unwrapped, the
-  // schedule of rebuilds changes nothing but the run time (wrap_into_box has a
-  // trigger of its own).
+  // Positions are not wrapped back into the periodic box at every rebuild: the
+  // search bins each element into it, and pairs carry the image shift.
+  // Wrapping at each rebuild would round a clump's position at a moment that
+  // depends on the skin and the margins, and so make the results depend on
+  // them; unwrapped, the schedule of rebuilds changes nothing but the run time
+  // (wrap_into_box has a trigger of its own, and runs here when it fires).
   // The list is rebuilt in place, its history merged from a copy of the pairs
   // that carry one, keyed by the image counts the list was built with.
   keep_pairs_with_history(exec_, contacts_, elements_.owner, clumps_.image, previous_history_);
