@@ -89,9 +89,9 @@ struct PairHistory {
 };
 
 /// The pairs of `list` that carry history (a tangential spring or a rolling
-/// torque other than zero) copied into `history`, their image keys from `in`'s
-/// owners and clump image counts, which must be those the list was built with
-/// (take the copy before wrapping clumps back into the box). A pair left out
+/// torque other than zero) copied into `history`, their image keys from
+/// `owner` and `clump_image`, which must be those the list was built with (take
+/// the copy before wrapping clumps back into the box). A pair left out
 /// would merge to zeros anyway, so a list built from `history` gets the same
 /// history as one built from the whole list, for a fraction of its memory.
 void keep_pairs_with_history(const Executor& exec, const ContactStore& list, std::span<const ClumpId> owner,
