@@ -224,8 +224,8 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
           const auto [b, shift] = grid.near[q];
           const Vec3 offset = box.offset(shift);
           nearby.push_back({offset, grid.clump_centre[b] + offset, grid.clump_bound[b], grid.clump_first[b],
-                            grid.clump_first[b] + grid.clump_count[b], shift - in.clump_image[b] + in.clump_image[a],
-                            shift});
+                            grid.clump_first[b] + grid.clump_count[b],
+                            image_key(shift, in.clump_image[a], in.clump_image[b]), shift});
         }
         nearby_of = a;
       }

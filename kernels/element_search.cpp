@@ -35,7 +35,8 @@ void search_by_element(const Executor& exec, const NeighborInput& in, const Peri
                                // Offset applied to the stored (not wrapped) positions, and the
                                // same shift in unwrapped coordinates as the history key.
                                const Image stored_shift = shift - grid.wrap[j] + grid.wrap[i];
-                               const Image key = stored_shift - in.clump_image[in.owner[j]] + in.clump_image[owner_i];
+                               const Image key =
+                                   image_key(stored_shift, in.clump_image[owner_i], in.clump_image[in.owner[j]]);
                                out.push_back({j, key, stored_shift});
                              }
                            });

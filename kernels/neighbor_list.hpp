@@ -69,9 +69,13 @@ void bin_elements(const NeighborInput& in, const PeriodicBox& box, double min_ce
 /// keys history together with the element ids (a pair touching directly and
 /// through an image at once holds two contacts with two histories). The list
 /// keeps no key: it follows from the shift and the clumps' image counts as
-/// they were when the list was built.
+/// they were when the list was built; the searches key their candidates by
+/// the same formula, from the shift before it is narrowed to bytes.
+inline Image image_key(const Image& shift, const Image& first_clump_image, const Image& second_clump_image) {
+  return shift - second_clump_image + first_clump_image;
+}
 inline Image image_key(const ImageShift& shift, const Image& first_clump_image, const Image& second_clump_image) {
-  return Image(shift[0], shift[1], shift[2]) - second_clump_image + first_clump_image;
+  return image_key(Image(shift[0], shift[1], shift[2]), first_clump_image, second_clump_image);
 }
 
 /// The pairs of a contact list that carry history, as much as the merge of the
