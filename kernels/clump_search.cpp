@@ -139,20 +139,24 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
       const ClumpId a = binned_id[k];
       const Vec3 xa = centres[k] - box.offset(bins.wrap[k]);
       const std::size_t before = near[chunk].size();
-      for_each_cell_within(bins, box, bins.cell_of[k], xa, bounds[k] + max_bound + skin, steps,
-                           [&](std::size_t id, const Image& shift, const Vec3& image_shift) {
-                             const auto owners = bins.sorted_owner.begin();
-                             const std::size_t cell_end = bins.cell_start[id + 1];
-                             const auto first_later =
-                                 std::upper_bound(owners + bins.cell_start[id], owners + cell_end, a);
-                             for (auto s = static_cast<std::size_t>(first_later - owners); s < cell_end; ++s) {
-                               const ClumpId b = bins.sorted_owner[s];
-                               const double reach = bounds[k] + bins.sorted_radius[s] + skin;
-                               if ((bins.sorted_position[s] + image_shift - xa).squaredNorm() >= reach * reach)
-                                 continue;
-                               near[chunk].push_back({b, shift - bins.wrap[bins.sorted[s]] + bins.wrap[k]});
-                             }
-                           });
+      for_each_cell_within(
+          bins, box, bins.cell_of[k], xa, bounds[k] + max_bound + skin, steps,
+          [&](std::size_t id, const Image& shift, const Vec3& image_shift) {
+            const auto owners = bins.sorted_owner.begin();
+            const std::size_t cell_end = bins.cell_start[id + 1];
+            const auto first_later = std::upper_bound(owners + bins.cell_start[id], owners + cell_end, a);
+            // Without a branch per clump, as below.
+            auto& list = near[chunk];
+            const auto from = static_cast<std::size_t>(first_later - owners);
+            std::size_t size = list.size();
+            list.resize(size + (cell_end - from));
+            for (std::size_t s = from; s < cell_end; ++s) {
+              const double reach = bounds[k] + bins.sorted_radius[s] + skin;
+              list[size] = {bins.sorted_owner[s], shift - bins.wrap[bins.sorted[s]] + bins.wrap[k]};
+              size += (bins.sorted_position[s] + image_shift - xa).squaredNorm() < reach * reach ? 1 : 0;
+            }
+            list.resize(size);
+          });
       grid.near_start[a + 1] = static_cast<std::uint32_t>(near[chunk].size() - before);
     }
   });
@@ -197,15 +201,20 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
     for (; q < extra.size() && extra[q].first == a; ++q) *to++ = extra[q].second;
   }
 
-  // Each element against the elements of its clump's nearby clumps. A clump's
-  // elements are consecutive, so each nearby clump's shifted bound, range and
-  // keys are worked out once per clump (in `nearby`), not once per element.
-  struct NearbyClump {
-    Vec3 offset;  // image offset of its stored positions
-    Vec3 centre;  // its bound's centre, shifted
-    double bound;
-    ElementId first;
-    ElementId last;
+  // Each element against the elements of its clump's nearby clumps that face
+  // it. A clump's elements are consecutive, so the elements facing the clump,
+  // and their shifted positions and keys, are worked out once per clump (in
+  // `facing`), not once per element. A nearby element faces the clump if it is
+  // within reach of the clump's bound: an element within reach of one of the
+  // clump's elements is (the triangle inequality; the bound's hair of margin
+  // covers the rounding), so the others need no test against each element.
+  struct FacingElement {
+    Vec3 position;  // shifted
+    double radius;
+    ElementId id;
+    std::uint32_t clump;  // its nearby clump's entry in `keys`
+  };
+  struct NearbyKeys {
     Image key;
     Image shift;
   };
@@ -214,35 +223,54 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
     auto& lens = rows.row_len[chunk];
     const std::size_t begin = chunk * kCandidateChunk;
     const std::size_t end = std::min(n, begin + kCandidateChunk);
-    std::vector<NearbyClump> nearby;
-    ClumpId nearby_of = 0;
+    std::vector<FacingElement> facing;
+    std::vector<NearbyKeys> keys;
+    std::vector<std::uint32_t> hits;
+    ClumpId facing_of = 0;
     for (std::size_t i = begin; i < end; ++i) {
       const ClumpId a = in.owner[i];
-      if (i == begin || a != nearby_of) {
-        nearby.clear();
+      if (i == begin || a != facing_of) {
+        facing.clear();
+        keys.clear();
+        const Vec3 centre_a = grid.clump_centre[a];
+        const double bound_a = grid.clump_bound[a];
         for (std::uint32_t q = grid.near_start[a]; q < grid.near_start[a + 1]; ++q) {
           const auto [b, shift] = grid.near[q];
           const Vec3 offset = box.offset(shift);
-          nearby.push_back({offset, grid.clump_centre[b] + offset, grid.clump_bound[b], grid.clump_first[b],
-                            grid.clump_first[b] + grid.clump_count[b],
-                            image_key(shift, in.clump_image[a], in.clump_image[b]), shift});
+          const auto entry = static_cast<std::uint32_t>(keys.size());
+          const ElementId last = grid.clump_first[b] + grid.clump_count[b];
+          std::size_t kept = facing.size();
+          facing.resize(kept + grid.clump_count[b]);
+          // Without a branch per element, here and below: which elements are
+          // in reach is not predictable, and a missed branch costs more than
+          // the test.
+          for (ElementId j = grid.clump_first[b]; j < last; ++j) {
+            const Vec3 x = in.position[j] + offset;
+            const double reach = bound_a + in.radius[j] + skin;
+            facing[kept] = {x, in.radius[j], j, entry};
+            kept += (x - centre_a).squaredNorm() < reach * reach ? 1 : 0;
+          }
+          facing.resize(kept);
+          keys.push_back({image_key(shift, in.clump_image[a], in.clump_image[b]), shift});
         }
-        nearby_of = a;
+        hits.resize(facing.size());
+        facing_of = a;
       }
       const Vec3 xi = in.position[i];
       const double radius_i = in.radius[i];
-      const std::size_t row_begin = out.size();
-      for (const NearbyClump& m : nearby) {
-        const double bound_reach = radius_i + m.bound + skin;
-        if ((m.centre - xi).squaredNorm() >= bound_reach * bound_reach) continue;
-        for (ElementId j = m.first; j < m.last; ++j) {
-          const double reach = radius_i + in.radius[j] + skin;
-          if ((in.position[j] + m.offset - xi).squaredNorm() >= reach * reach) continue;
-          out.push_back({j, m.key, m.shift});
-        }
+      std::size_t count = 0;
+      for (std::uint32_t f = 0; f < facing.size(); ++f) {
+        const double reach = radius_i + facing[f].radius + skin;
+        hits[count] = f;
+        count += (facing[f].position - xi).squaredNorm() < reach * reach ? 1 : 0;
       }
-      sort_row(out, row_begin);
-      lens[i - begin] = static_cast<ContactId>(out.size() - row_begin);
+      const std::size_t row_begin = out.size();
+      for (std::size_t h = 0; h < count; ++h) {
+        const FacingElement& j = facing[hits[h]];
+        out.push_back({j.id, keys[j.clump].key, keys[j.clump].shift});
+      }
+      if (count > 1) sort_row(out, row_begin);
+      lens[i - begin] = static_cast<ContactId>(count);
     }
   });
   return true;
