@@ -1,8 +1,9 @@
 // The candidate search over cells of clumps' bounding spheres: first the clumps
 // near each clump, then each element against the elements of those clumps that
-// can reach its own clump's bounding sphere. For a library of ten-sphere grains whose largest
-// sphere is three times the mean, element cells sized for that sphere hold
-// dozens of elements each, most of them out of reach; clump cells hold a few.
+// can reach its own clump's bounding sphere. For a library of ten-sphere grains
+// whose largest sphere is three times the mean, element cells sized for that
+// sphere hold dozens of elements each, most of them out of reach; clump cells
+// hold a few.
 #include "kernels/candidate_search.hpp"
 
 #include <algorithm>
