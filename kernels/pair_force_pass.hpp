@@ -9,6 +9,7 @@
 #include "engine/contact_store.hpp"
 #include "engine/parallel.hpp"
 #include "kernels/body_view.hpp"
+#include "kernels/prefetch.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -123,6 +124,19 @@ template <class Model, bool kElementSums>
     torque = lever_i.cross(f.force_on_i) + f.couple_on_i;
     return RowTerm::force_and_torque;
   };
+  // Pair p + kPrefetchAhead's second element and its clump, asked for now:
+  // its state is a gather that the hardware prefetcher cannot foresee.
+  const std::size_t pair_count = second.size();
+  const auto prefetch_ahead = [&](std::size_t p) {
+    if (p + kPrefetchAhead >= pair_count) return;
+    const ElementId j = second[p + kPrefetchAhead];
+    prefetch(view.element_position[j]);
+    prefetch(view.element_radius[j]);
+    const ClumpId c = view.element_owner[j];
+    prefetch(view.clump_position[c]);
+    prefetch(view.clump_velocity[c]);
+    prefetch(view.clump_angular_velocity[c]);
+  };
   const auto add = [](RowTerm term, const Vec3& force, const Vec3& torque, Vec3& f, Vec3& t) {
     if (term == RowTerm::none) return;
     f += force;
@@ -139,6 +153,7 @@ template <class Model, bool kElementSums>
         Vec3 element_force = Vec3::Zero();
         Vec3 element_torque = Vec3::Zero();
         for (ContactId p = row_start[i]; p < row_start[i + 1]; ++p) {
+          prefetch_ahead(p);
           const RowTerm term = evaluate(p, i, force, torque);
           add(term, force, torque, clump_force, clump_torque);
           add(term, force, torque, element_force, element_torque);
@@ -150,8 +165,10 @@ template <class Model, bool kElementSums>
       // One loop over the clump's rows, not one per element: rows are short,
       // and each loop's exit is a branch the predictor misses.
       const ContactId rows_end = row_start[last_element];
-      for (ContactId p = row_start[first_element]; p < rows_end; ++p)
+      for (ContactId p = row_start[first_element]; p < rows_end; ++p) {
+        prefetch_ahead(p);
         add(evaluate(p, first[p], force, torque), force, torque, clump_force, clump_torque);
+      }
     }
     out.clump_force[c] = clump_force;
     out.clump_torque[c] = clump_torque;
