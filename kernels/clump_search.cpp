@@ -16,6 +16,21 @@
 namespace regolith {
 namespace {
 
+// Appends entry(s) to list for each s in [from, to) where in_reach(s), without
+// a branch per entry: which entries are in reach is not predictable, and a
+// missed branch costs more than the test. Each entry is written, and the size
+// moves on by the test's result.
+template <class T, class Entry, class InReach>
+void append_in_reach(std::vector<T>& list, std::size_t from, std::size_t to, Entry&& entry, InReach&& in_reach) {
+  std::size_t size = list.size();
+  list.resize(size + (to - from));
+  for (std::size_t s = from; s < to; ++s) {
+    list[size] = entry(s);
+    size += in_reach(s) ? 1 : 0;
+  }
+  list.resize(size);
+}
+
 // Derives each clump's element range from the owners; false if some clump's
 // elements are not contiguous, or a clump's come before those of a clump of
 // lower id (then "a later clump" and "a clump of higher id" would differ).
@@ -140,24 +155,23 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
       const ClumpId a = binned_id[k];
       const Vec3 xa = centres[k] - box.offset(bins.wrap[k]);
       const std::size_t before = near[chunk].size();
-      for_each_cell_within(
-          bins, box, bins.cell_of[k], xa, bounds[k] + max_bound + skin, steps,
-          [&](std::size_t id, const Image& shift, const Vec3& image_shift) {
-            const auto owners = bins.sorted_owner.begin();
-            const std::size_t cell_end = bins.cell_start[id + 1];
-            const auto first_later = std::upper_bound(owners + bins.cell_start[id], owners + cell_end, a);
-            // Without a branch per clump, as below.
-            auto& list = near[chunk];
-            const auto from = static_cast<std::size_t>(first_later - owners);
-            std::size_t size = list.size();
-            list.resize(size + (cell_end - from));
-            for (std::size_t s = from; s < cell_end; ++s) {
-              const double reach = bounds[k] + bins.sorted_radius[s] + skin;
-              list[size] = {bins.sorted_owner[s], shift - bins.wrap[bins.sorted[s]] + bins.wrap[k]};
-              size += (bins.sorted_position[s] + image_shift - xa).squaredNorm() < reach * reach ? 1 : 0;
-            }
-            list.resize(size);
-          });
+      for_each_cell_within(bins, box, bins.cell_of[k], xa, bounds[k] + max_bound + skin, steps,
+                           [&](std::size_t id, const Image& shift, const Vec3& image_shift) {
+                             const auto owners = bins.sorted_owner.begin();
+                             const std::size_t cell_end = bins.cell_start[id + 1];
+                             const auto first_later =
+                                 std::upper_bound(owners + bins.cell_start[id], owners + cell_end, a);
+                             const auto from = static_cast<std::size_t>(first_later - owners);
+                             append_in_reach(
+                                 near[chunk], from, cell_end,
+                                 [&](std::size_t s) -> CellGrid::Near {
+                                   return {bins.sorted_owner[s], shift - bins.wrap[bins.sorted[s]] + bins.wrap[k]};
+                                 },
+                                 [&](std::size_t s) {
+                                   const double reach = bounds[k] + bins.sorted_radius[s] + skin;
+                                   return (bins.sorted_position[s] + image_shift - xa).squaredNorm() < reach * reach;
+                                 });
+                           });
       grid.near_start[a + 1] = static_cast<std::uint32_t>(near[chunk].size() - before);
     }
   });
@@ -239,19 +253,16 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
           const auto [b, shift] = grid.near[q];
           const Vec3 offset = box.offset(shift);
           const auto entry = static_cast<std::uint32_t>(keys.size());
-          const ElementId last = grid.clump_first[b] + grid.clump_count[b];
-          std::size_t kept = facing.size();
-          facing.resize(kept + grid.clump_count[b]);
-          // Without a branch per element, here and below: which elements are
-          // in reach is not predictable, and a missed branch costs more than
-          // the test.
-          for (ElementId j = grid.clump_first[b]; j < last; ++j) {
-            const Vec3 x = in.position[j] + offset;
-            const double reach = bound_a + in.radius[j] + skin;
-            facing[kept] = {x, in.radius[j], j, entry};
-            kept += (x - centre_a).squaredNorm() < reach * reach ? 1 : 0;
-          }
-          facing.resize(kept);
+          const auto shifted = [&](std::size_t j) -> Vec3 { return in.position[j] + offset; };
+          append_in_reach(
+              facing, grid.clump_first[b], grid.clump_first[b] + grid.clump_count[b],
+              [&](std::size_t j) -> FacingElement {
+                return {shifted(j), in.radius[j], static_cast<ElementId>(j), entry};
+              },
+              [&](std::size_t j) {
+                const double reach = bound_a + in.radius[j] + skin;
+                return (shifted(j) - centre_a).squaredNorm() < reach * reach;
+              });
           keys.push_back({image_key(shift, in.clump_image[a], in.clump_image[b]), shift});
         }
         hits.resize(facing.size());
@@ -259,6 +270,7 @@ bool search_by_clump(const Executor& exec, const NeighborInput& in, const Period
       }
       const Vec3 xi = in.position[i];
       const double radius_i = in.radius[i];
+      // As append_in_reach, into a buffer sized once per clump.
       std::size_t count = 0;
       for (std::uint32_t f = 0; f < facing.size(); ++f) {
         const double reach = radius_i + facing[f].radius + skin;
