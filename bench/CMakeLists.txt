@@ -10,7 +10,7 @@ add_test(NAME segmentation_validation COMMAND regolith_segmentation_validation)
 set_tests_properties(segmentation_validation PROPERTIES LABELS validation TIMEOUT 1200)
 
 # regolith's side of bench/compare-peers.sh (issue 7's cases B1/B2 against LIGGGHTS).
-add_executable(regolith_peers peers_main.cpp columns.cpp beds.cpp)
+add_executable(regolith_peers peers_main.cpp columns.cpp beds.cpp liggghts_multisphere.cpp)
 target_link_libraries(regolith_peers PRIVATE regolith_engine regolith_warnings)
 
 # Benchmark smoke run (CI, label bench): every benchmark on its smallest case and
@@ -25,7 +25,13 @@ add_test(NAME bench_peers_restitution COMMAND regolith_peers restitution)
 add_test(NAME bench_peers_lammps_files
          COMMAND sh -c "$<TARGET_FILE:regolith_peers> specimen --kind clumps10 --elements 3000 --lammps B2.data \
                         --rigid B2.rigid && python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_lammps_data.py B2.data B2.rigid 10")
+# LIGGGHTS's multisphere templates of the same column, checked against its LAMMPS files.
+add_test(NAME bench_peers_liggghts_templates
+         COMMAND sh -c "$<TARGET_FILE:regolith_peers> specimen --kind clumps10 --elements 3000 --lammps B2m.data \
+                        --rigid B2m.rigid --multisphere B2-multisphere && python3 \
+                        ${CMAKE_CURRENT_SOURCE_DIR}/check_liggghts_templates.py B2m.data B2m.rigid B2-multisphere")
 set_tests_properties(bench_smoke bench_peers_smoke bench_peers_restitution bench_peers_lammps_files
+                     bench_peers_liggghts_templates
                      PROPERTIES LABELS bench ENVIRONMENT REGOLITH_BENCH_QUICK=1 TIMEOUT 600
                                 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(bench_peers_smoke PROPERTIES DEPENDS bench_smoke)

@@ -97,6 +97,84 @@ run $4
 EOF
 }
 
+# B2 for LIGGGHTS: its multisphere fixes build clumps only by their own insertion
+# (bench/liggghts_multisphere.hpp), so LIGGGHTS settles a column of the same ten
+# clump shapes, in the same numbers and box, itself: inserted at random
+# orientations, dropped at 0.3 m/s like regolith's and settled until 0.04 s after
+# the top has landed, once, kept in bench-cache/ as a restart file.
+liggghts_b2_header() {
+  cat <<'EOF'
+atom_style granular
+atom_modify map array
+boundary f p f
+newton off
+communicate single vel yes
+units si
+processors * 1 1
+EOF
+}
+
+liggghts_b2_walls() {  # width phase
+  cat <<EOF
+fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
+fix floor all wall/gran model hooke/stiffness tangential history primitive type 1 zplane 0.0 absolute_damping on
+fix back all wall/gran model hooke/stiffness tangential history primitive type 1 xplane 0.0 absolute_damping on
+EOF
+  [ "$2" = settled ] &&
+    echo "fix gate all wall/gran model hooke/stiffness tangential history primitive type 1 xplane $1 absolute_damping on"
+  return 0
+}
+
+liggghts_b2_settle_input() {  # templates spec-json restart
+  local width depth margin top steps
+  read -r width depth margin top steps < <(python3 -c "
+import json, math, sys
+s = json.loads(sys.argv[1])
+rb, w, d = s['bounding_radius'], s['width'], s['depth']
+# Random insertion without overlaps fills about a quarter of the space with bounding spheres.
+top = s['clumps'] * 4.0 / 3.0 * math.pi * rb**3 / (0.27 * w * d)
+landing = (-0.3 + math.sqrt(0.09 + 2 * 9.81 * top)) / 9.81
+print(w, d, 2 * rb, top, int(round((landing + 0.04) / 1e-6)))" "$2")
+  liggghts_b2_header
+  cat <<EOF
+region box block -${margin} $(python3 -c "print($width + $margin)") 0 ${depth} -${margin} $(python3 -c "print($top + 2 * $margin)") units box
+create_box 1 box
+neighbor 3.0e-5 bin
+neigh_modify delay 0
+$(material)
+$(liggghts_b2_walls "$width" settled)
+include $1
+region ins block 0 ${width} 0 ${depth} 0 ${top} units box
+fix ins all insert/pack seed \${insert_seed} distributiontemplate pdd insert_every once overlapcheck yes all_in yes vel constant 0 0 -0.3 particles_in_region $(field "$2" clumps) region ins
+fix ms all multisphere
+compute cpa all contact/atom
+compute cmean all reduce ave c_cpa
+thermo_style custom step atoms ke c_cmean
+thermo 10000
+run ${steps}
+write_restart $3
+EOF
+}
+
+liggghts_b2_input() {  # restart width skin steps phase
+  liggghts_b2_header
+  cat <<EOF
+read_restart $1
+neighbor $3 bin
+neigh_modify delay 0
+$(material)
+$(liggghts_b2_walls "$2" "$5")
+fix ms all multisphere
+reset_timestep 0
+compute cpa all contact/atom
+compute cmean all reduce ave c_cpa
+thermo_style custom step atoms ke c_cmean
+thermo $4
+thermo_modify lost error
+run $4
+EOF
+}
+
 # The two spheres of `regolith_peers restitution` meeting head-on, for either peer.
 two_spheres_meet() {
   cat <<'EOF'
@@ -260,8 +338,30 @@ for phase in $phases; do
 done
 if [ "$with_b2" = 1 ]; then
   echo "== specimens: B2 ${elements} elements in ten-sphere clumps"
-  spec2="$("$peers" specimen --kind clumps10 --elements "$elements" --lammps "$work/B2.data" --rigid "$work/B2.rigid")"
+  spec2="$("$peers" specimen --kind clumps10 --elements "$elements" --lammps "$work/B2.data" --rigid "$work/B2.rigid" \
+    --multisphere "$work/B2-multisphere")"
   echo "$spec2"
+  if has_peer liggghts; then
+    liggghts_b2_settle_input "$work/B2-multisphere/templates.in" "$spec2" "$work/B2.restart" >"$work/in.B2-settle"
+    # The cache key: the settling input and the shapes, without the temporary directory's name.
+    key="$(sed "s|$work|WORK|g" "$work/in.B2-settle" "$work/B2-multisphere/templates.in" \
+      "$work"/B2-multisphere/template*.txt | sha1sum | cut -c1-12)"
+    restart2="bench-cache/liggghts-B2-${elements}-${key}.restart"
+    if [ ! -f "$restart2" ]; then
+      echo "== LIGGGHTS settles its own B2 column once, at 2 ranks (cached in $restart2)"
+      mpirun -np 2 liggghts -in "$work/in.B2-settle" -log "$work/log.B2-settle" -nocite >/dev/null 2>&1 ||
+        { tail -20 "$work/log.B2-settle"; exit 1; }
+      mkdir -p bench-cache
+      cp "$work/log.B2-settle" "$restart2.log"
+      mv "$work/B2.restart" "$restart2.tmp" && mv "$restart2.tmp" "$restart2"
+    fi
+    echo "LIGGGHTS's B2 column at the end of its settling (step, atoms, kinetic energy J, contacts per element):" \
+      "$(grep -B1 '^Loop time' "$restart2.log" | head -1)"
+    for phase in $phases; do
+      liggghts_b2_input "$restart2" "$(field "$spec2" width)" "$(field "$spec2" skin)" "$steps" "$phase" \
+        >"$work/in.B2-$phase"
+    done
+  fi
   # Ghost atoms must reach across a whole body and the pair cutoff beyond it.
   cutoff2="$(python3 -c "import json,sys; s=json.loads(sys.argv[1]); print(4 * s['bounding_radius'] + 2 * s['skin'])" \
     "$spec2")"
@@ -285,6 +385,7 @@ for rep in $(seq "$repeats"); do
       for phase in $phases; do
         "$peers" run --kind clumps10 --elements "$elements" --phase "$phase" --steps "$steps" --threads "$threads" |
           tee -a "$results"
+        if has_peer liggghts; then peer_run liggghts "$work/in.B2-$phase" "$threads" clumps10 "$phase" | tee -a "$results"; fi
         if has_peer lammps; then
           peer_run lammps "$work/in.lammps-B2-$phase" "$threads" clumps10 "$phase" | tee -a "$results"
         fi

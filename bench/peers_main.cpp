@@ -3,9 +3,11 @@
 // only, not the set-up), with one JSON line per command on stdout.
 //
 //   regolith_peers specimen --kind spheres --elements 30000 [--liggghts FILE] [--lammps FILE [--rigid FILE]]
+//                           [--multisphere DIR]
 //   regolith_peers run --kind spheres --elements 30000 --phase settled --steps 10000 --threads 1
 //   regolith_peers restitution [--speed 0.01]
 #include "bench/columns.hpp"
+#include "bench/liggghts_multisphere.hpp"
 
 #include <chrono>
 #include <cstdint>
@@ -73,6 +75,8 @@ int specimen(const Options& o) {
   if (!data.empty()) write_liggghts_data(col, data);
   const std::string lammps = get(o, "lammps", "");
   if (!lammps.empty()) write_lammps_data(col, lammps, get(o, "rigid", lammps + ".rigid"));
+  const std::string multisphere = get(o, "multisphere", "");
+  if (!multisphere.empty()) write_liggghts_multisphere(col, multisphere);
   double zmax = 0.0;
   for (const Vec3& x : col.sim->elements().position) zmax = std::max(zmax, x.z());
   // The largest clump's extent, which LAMMPS's rigid bodies need in the ghost cutoff.
