@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # Side-by-side timing of regolith and its peers on issue 7's cases
 # (bench/columns.hpp, docs/benchmarks.md), on the same specimens, in one run,
-# alternating engines: LIGGGHTS 3.8 (Debian's `liggghts`) on B1, and LAMMPS
-# (Debian's `lammps`: pair granular on B1, fix rigid/small on B2's clumps).
+# alternating engines: LIGGGHTS 3.8 (Debian's `liggghts`: nve/sphere on B1,
+# fix multisphere on a B2 column of its own, see below) and LAMMPS (Debian's
+# `lammps`: pair granular on B1, fix rigid/small on B2's clumps).
 # Peers missing here are installed from Debian.
 #
 #   bench/compare-peers.sh [ELEMENTS (default 30000)] [STEPS (default 10000)] [REPEATS (default 3)]
@@ -103,10 +104,11 @@ EOF
 # orientations, dropped at 0.3 m/s like regolith's and settled until 0.04 s after
 # the top has landed, once, kept in bench-cache/ as a restart file.
 liggghts_b2_header() {
+  # Shrink-wrapped x and z, as for B1: the flowing column runs out past the gate.
   cat <<'EOF'
 atom_style granular
 atom_modify map array
-boundary f p f
+boundary m p m
 newton off
 communicate single vel yes
 units si
@@ -291,10 +293,11 @@ peer_run() {  # engine input ranks kind phase
   local out binary=liggghts
   [ "$1" = lammps ] && binary=lmp
   if [ "$3" -eq 1 ]; then
-    out="$("$binary" -in "$2" -log none -nocite 2>&1)"
+    out="$("$binary" -in "$2" -log none -nocite 2>&1)" || true
   else
-    out="$(mpirun -np "$3" "$binary" -in "$2" -log none -nocite 2>&1)"
+    out="$(mpirun -np "$3" "$binary" -in "$2" -log none -nocite 2>&1)" || true
   fi
+  # A failed run has no "Loop time": the check below then stops the script with its output's tail.
   python3 - "$1" "$3" "$4" "$5" <<EOF
 import re, sys, json
 out = """$out"""
