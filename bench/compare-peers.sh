@@ -69,32 +69,52 @@ timestep 1.0e-6
 EOF
 }
 
-liggghts_column_input() {  # data width skin steps phase
+# Gravity, the floor, the back wall and, settled, the gate at x = width.
+liggghts_walls() {  # width phase
   cat <<EOF
+fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
+fix floor all wall/gran model hooke/stiffness tangential history primitive type 1 zplane 0.0 absolute_damping on
+fix back all wall/gran model hooke/stiffness tangential history primitive type 1 xplane 0.0 absolute_damping on
+EOF
+  [ "$2" = settled ] &&
+    echo "fix gate all wall/gran model hooke/stiffness tangential history primitive type 1 xplane $1 absolute_damping on"
+  return 0
+}
+
+# The mean contact count in the thermo line that peer_run reads, then the timed run.
+liggghts_timed_run() {  # steps
+  cat <<EOF
+compute cpa all contact/atom
+compute cmean all reduce ave c_cpa
+thermo_style custom step atoms ke c_cmean
+thermo $1
+thermo_modify lost error
+run $1
+EOF
+}
+
+# Shrink-wrapped x and z: the flowing column runs out past the gate.
+liggghts_column_header() {
+  cat <<'EOF'
 atom_style granular
 atom_modify map array
 boundary m p m
 newton off
 communicate single vel yes
 units si
+EOF
+}
+
+liggghts_column_input() {  # data width skin steps phase
+  cat <<EOF
+$(liggghts_column_header)
 read_data $1
 neighbor $3 bin
 neigh_modify delay 0
 $(material)
-fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
-fix floor all wall/gran model hooke/stiffness tangential history primitive type 1 zplane 0.0 absolute_damping on
-fix back all wall/gran model hooke/stiffness tangential history primitive type 1 xplane 0.0 absolute_damping on
-EOF
-  [ "$5" = settled ] &&
-    echo "fix gate all wall/gran model hooke/stiffness tangential history primitive type 1 xplane $2 absolute_damping on"
-  cat <<EOF
+$(liggghts_walls "$2" "$5")
 fix integr all nve/sphere
-compute cpa all contact/atom
-compute cmean all reduce ave c_cpa
-thermo_style custom step atoms ke c_cmean
-thermo $4
-thermo_modify lost error
-run $4
+$(liggghts_timed_run "$4")
 EOF
 }
 
@@ -104,27 +124,8 @@ EOF
 # orientations, dropped at 0.3 m/s like regolith's and settled until 0.04 s after
 # the top has landed, once, kept in bench-cache/ as a restart file.
 liggghts_b2_header() {
-  # Shrink-wrapped x and z, as for B1: the flowing column runs out past the gate.
-  cat <<'EOF'
-atom_style granular
-atom_modify map array
-boundary m p m
-newton off
-communicate single vel yes
-units si
-processors * 1 1
-EOF
-}
-
-liggghts_b2_walls() {  # width phase
-  cat <<EOF
-fix gravi all gravity 9.81 vector 0.0 0.0 -1.0
-fix floor all wall/gran model hooke/stiffness tangential history primitive type 1 zplane 0.0 absolute_damping on
-fix back all wall/gran model hooke/stiffness tangential history primitive type 1 xplane 0.0 absolute_damping on
-EOF
-  [ "$2" = settled ] &&
-    echo "fix gate all wall/gran model hooke/stiffness tangential history primitive type 1 xplane $1 absolute_damping on"
-  return 0
+  liggghts_column_header
+  echo "processors * 1 1"
 }
 
 liggghts_b2_settle_input() {  # templates spec-json restart
@@ -144,7 +145,7 @@ create_box 1 box
 neighbor 3.0e-5 bin
 neigh_modify delay 0
 $(material)
-$(liggghts_b2_walls "$width" settled)
+$(liggghts_walls "$width" settled)
 include $1
 region ins block 0 ${width} 0 ${depth} 0 ${top} units box
 fix ins all insert/pack seed \${insert_seed} distributiontemplate pdd insert_every once overlapcheck yes all_in yes vel constant 0 0 -0.3 particles_in_region $(field "$2" clumps) region ins
@@ -165,15 +166,10 @@ read_restart $1
 neighbor $3 bin
 neigh_modify delay 0
 $(material)
-$(liggghts_b2_walls "$2" "$5")
+$(liggghts_walls "$2" "$5")
 fix ms all multisphere
 reset_timestep 0
-compute cpa all contact/atom
-compute cmean all reduce ave c_cpa
-thermo_style custom step atoms ke c_cmean
-thermo $4
-thermo_modify lost error
-run $4
+$(liggghts_timed_run "$4")
 EOF
 }
 
