@@ -129,18 +129,18 @@ liggghts_b2_header() {
 }
 
 liggghts_b2_settle_input() {  # templates spec-json restart
-  local width depth margin top steps
-  read -r width depth margin top steps < <(python3 -c "
+  local width depth margin top steps xhi zhi
+  read -r width depth margin top steps xhi zhi < <(python3 -c "
 import json, math, sys
 s = json.loads(sys.argv[1])
 rb, w, d = s['bounding_radius'], s['width'], s['depth']
 # Random insertion without overlaps fills about a quarter of the space with bounding spheres.
 top = s['clumps'] * 4.0 / 3.0 * math.pi * rb**3 / (0.27 * w * d)
 landing = (-0.3 + math.sqrt(0.09 + 2 * 9.81 * top)) / 9.81
-print(w, d, 2 * rb, top, int(round((landing + 0.04) / 1e-6)))" "$2")
+print(w, d, 2 * rb, top, int(round((landing + 0.04) / 1e-6)), w + 2 * rb, top + 4 * rb)" "$2")
   liggghts_b2_header
   cat <<EOF
-region box block -${margin} $(python3 -c "print($width + $margin)") 0 ${depth} -${margin} $(python3 -c "print($top + 2 * $margin)") units box
+region box block -${margin} ${xhi} 0 ${depth} -${margin} ${zhi} units box
 create_box 1 box
 neighbor 3.0e-5 bin
 neigh_modify delay 0

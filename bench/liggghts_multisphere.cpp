@@ -27,9 +27,10 @@ std::size_t write_liggghts_multisphere(const Column& column, const std::filesyst
   if (cl.size() == sim.elements().size()) throw std::invalid_argument("LIGGGHTS multisphere: clumps only (B2)");
   std::vector<std::size_t> count(templates.size(), 0);
   for (TemplateId t : cl.shape) ++count[t];
+  auto sphere_file = [&](std::size_t t) { return dir / ("template" + std::to_string(t + 1) + ".txt"); };
   std::filesystem::create_directories(dir);
   for (std::size_t t = 0; t < templates.size(); ++t)
-    write_file_atomically(dir / ("template" + std::to_string(t + 1) + ".txt"), [&](std::ostream& out) {
+    write_file_atomically(sphere_file(t), [&](std::ostream& out) {
       out.precision(17);
       for (std::size_t k = 0; k < templates[t].size(); ++k) {
         const Vec3& x = templates[t].offsets[k];
@@ -50,9 +51,9 @@ std::size_t write_liggghts_multisphere(const Column& column, const std::filesyst
       // spheres are taken as given about the centre of mass, with no Monte Carlo.
       out << "fix pt" << t + 1 << " all particletemplate/multisphere " << seeds[t]
           << " atom_type 1 volume_limit 1e-18 density constant " << kDensity << " nspheres " << tp.size()
-          << " ntry 100000 spheres file " << (dir / ("template" + std::to_string(t + 1) + ".txt")).string()
-          << " scale 1.0 type " << t + 1 << " mass " << tp.mass << " inertia_tensor " << tp.inertia.x() << " 0 0 "
-          << tp.inertia.y() << " 0 " << tp.inertia.z() << " use_density\n";
+          << " ntry 100000 spheres file " << sphere_file(t).string() << " scale 1.0 type " << t + 1 << " mass "
+          << tp.mass << " inertia_tensor " << tp.inertia.x() << " 0 0 " << tp.inertia.y() << " 0 " << tp.inertia.z()
+          << " use_density\n";
     }
     out << "fix pdd all particledistribution/discrete/numberbased " << seeds[templates.size()] << " "
         << templates.size();
