@@ -18,6 +18,12 @@ add_compile_definitions(${REGOLITH_EIGEN_ABI})
 set(REGOLITH_AVX2 AUTO CACHE STRING "Compile for AVX2 without FMA: AUTO, ON or OFF")
 set_property(CACHE REGOLITH_AVX2 PROPERTY STRINGS AUTO ON OFF)
 add_compile_options(-ffp-contract=off)
+# The batched pair pass (kernels/pair_force_batch.hpp) is vectorised only if
+# GCC may run square roots unguarded (-fno-math-errno: no errno; a negative
+# argument gives NaN either way) and compute both sides of a select
+# (-fno-trapping-math: no floating-point traps, which nothing here enables).
+# Neither changes a value, so the bits are those of a build without them.
+add_compile_options(-fno-math-errno -fno-trapping-math)
 
 set(regolith_avx2 OFF)
 if(REGOLITH_AVX2 STREQUAL "AUTO")

@@ -138,6 +138,72 @@ inline Vec3 linear_spring_dashpot_force(const ContactGeometry& g, const PairKine
   return -(fn - attraction) * n + ft;
 }
 
+/// One touching pair of a batch (kernels/pair_force_batch.hpp), by component:
+/// the contact normal and overlap, the velocity of j's surface point relative
+/// to i's, and the tangential spring, which the law replaces; the law writes
+/// the force on i.
+struct LaneContact {
+  double nx, ny, nz, overlap;
+  double vx, vy, vz;
+  double sx, sy, sz;
+  double fx, fy, fz;
+};
+
+/// linear_spring_dashpot_force without attraction, for one lane of a batch:
+/// the same IEEE operations in the same order (Eigen sums a 3-vector's dot
+/// product as (x + y) + z), with the branches as selects of values computed
+/// on both sides, so that the compiler can run several pairs at once in vector
+/// registers and still give the bits of the pair-by-pair law. Build flags keep
+/// the compiler from fusing multiplications and additions (cmake/Arch.cmake).
+inline void linear_spring_dashpot_lane(const ContactParams& p, double dt, LaneContact& c) {
+  const double vn = (c.vx * c.nx + c.vy * c.ny) + c.vz * c.nz;
+  const double vtx = c.vx - vn * c.nx, vty = c.vy - vn * c.ny, vtz = c.vz - vn * c.nz;
+  const double fn = p.kn * c.overlap - p.cn * vn;
+
+  // rotate_into_plane
+  const double len2 = (c.sx * c.sx + c.sy * c.sy) + c.sz * c.sz;
+  const double sn = (c.sx * c.nx + c.sy * c.ny) + c.sz * c.nz;
+  const double ipx = c.sx - sn * c.nx, ipy = c.sy - sn * c.ny, ipz = c.sz - sn * c.nz;
+  const double in_len2 = (ipx * ipx + ipy * ipy) + ipz * ipz;
+  const double stretch = std::sqrt(len2 / in_len2);
+  const bool keep = len2 == 0.0;
+  const bool in_plane = in_len2 > 0.0;
+  const double rotated_x = ipx * stretch, rotated_y = ipy * stretch, rotated_z = ipz * stretch;
+  double sx = keep ? c.sx : in_plane ? rotated_x : 0.0;
+  double sy = keep ? c.sy : in_plane ? rotated_y : 0.0;
+  double sz = keep ? c.sz : in_plane ? rotated_z : 0.0;
+  sx = sx + vtx * dt;
+  sy = sy + vty * dt;
+  sz = sz + vtz * dt;
+
+  double ftx = p.kt * sx + p.ct * vtx, fty = p.kt * sy + p.ct * vty, ftz = p.kt * sz + p.ct * vtz;
+  const double ft_max = p.friction * (fn < 0.0 ? 0.0 : fn);  // std::max(fn, 0.0)
+  const double ft_len2 = (ftx * ftx + fty * fty) + ftz * ftz;
+  const bool sliding = ft_len2 > ft_max * ft_max;
+  const double ft_len = std::sqrt(ft_len2);
+  const double cap = ft_max / ft_len;
+  const bool capped = ft_len > 0.0;
+  const double scaled_x = ftx * cap, scaled_y = fty * cap, scaled_z = ftz * cap;
+  const double cx = capped ? scaled_x : 0.0, cy = capped ? scaled_y : 0.0, cz = capped ? scaled_z : 0.0;
+  const bool spring = p.kt > 0.0;
+  const double shortened_x = (cx - p.ct * vtx) / p.kt;
+  const double shortened_y = (cy - p.ct * vty) / p.kt;
+  const double shortened_z = (cz - p.ct * vtz) / p.kt;
+  const double rx = spring ? shortened_x : 0.0;
+  const double ry = spring ? shortened_y : 0.0;
+  const double rz = spring ? shortened_z : 0.0;
+  ftx = sliding ? cx : ftx;
+  fty = sliding ? cy : fty;
+  ftz = sliding ? cz : ftz;
+  c.sx = sliding ? rx : sx;
+  c.sy = sliding ? ry : sy;
+  c.sz = sliding ? rz : sz;
+  const double push = -fn;
+  c.fx = push * c.nx + ftx;
+  c.fy = push * c.ny + fty;
+  c.fz = push * c.nz + ftz;
+}
+
 /// The paper's law alone: model "linear".
 struct LinearSpringDashpot {
   using Params = ContactParams;
@@ -151,6 +217,8 @@ struct LinearSpringDashpot {
     double repulsion = 0.0;
     return {linear_spring_dashpot_force(g, k, p, dt, h, 0.0, repulsion), Vec3::Zero()};
   }
+  /// The same law for one lane of a batch (the batched pair pass).
+  static void lane(const Params& p, double dt, LaneContact& c) { linear_spring_dashpot_lane(p, dt, c); }
 };
 
 }  // namespace regolith

@@ -9,6 +9,7 @@
 #include "engine/contact_store.hpp"
 #include "engine/parallel.hpp"
 #include "kernels/body_view.hpp"
+#include "kernels/pair_force_batch.hpp"
 #include "kernels/prefetch.hpp"
 
 #include <algorithm>
@@ -17,14 +18,6 @@
 #include <stdexcept>
 
 namespace regolith {
-
-/// Models whose pairs can exert a force while apart declare `acts_apart = true`,
-/// an `apart_reach(geometry, params)` beyond which they cannot, and an
-/// `apart(gap, geometry, kinematics, params)` returning the force on i.
-template <class Model>
-concept ActsApart = requires {
-  requires Model::acts_apart;
-};
 
 /// Where the pair pass leaves each clump's row sums: the force and the torque
 /// about the clump's centre of the pairs in its rows, summed in list order from
@@ -193,6 +186,11 @@ void pair_force_pass(const Executor& exec, const BodyView& body, const typename 
   // About 4,096 pairs a task, as the pass by pairs had.
   const std::size_t pairs_per_clump = clumps == 0 ? 1 : std::max<std::size_t>(1, contacts.size() / clumps);
   exec.for_range(clumps, std::max<std::size_t>(1, 4096 / pairs_per_clump), [&](std::size_t begin, std::size_t end) {
+    if constexpr (BatchedModel<Model>) {
+      if (sums.element_force.empty())
+        return pair_force_batched_range<Model>(begin, end, body, params, dt, contacts, sums.clumps, sums.clump_force,
+                                               sums.clump_torque);
+    }
     if (sums.element_force.empty())
       pair_force_range<Model, false>(begin, end, body, params, dt, contacts, sums);
     else

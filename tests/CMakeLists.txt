@@ -28,7 +28,8 @@ set(REGOLITH_TEST_TOPICS
     test_wall_slot_list
     test_step_timings
     test_rotation_matrix
-    test_row_sums)
+    test_row_sums
+    test_pair_batch)
 
 foreach(topic IN LISTS REGOLITH_TEST_TOPICS)
   add_executable(${topic} ${topic}.cpp)

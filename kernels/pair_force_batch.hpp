@@ -1,0 +1,214 @@
+// The pair pass in batches, for contact laws that can be run lane by lane. A
+// scalar loop walks a range of clumps' rows, tests each pair for touch and
+// gathers what a touching pair needs into a small structure of arrays (the
+// batch, on the stack); one loop then evaluates the whole batch, which the
+// compiler runs several pairs at a time in vector registers, so the pairs'
+// chains of square roots and divisions overlap; a last loop writes each
+// pair's slots and history and adds its force and torque to its clump's row
+// sums in list order. Each lane does the same IEEE operations as the
+// pair-by-pair pass (kernels/pair_force_pass.hpp), so the results have the
+// same bits, for any thread count.
+#pragma once
+
+#include "engine/contact_store.hpp"
+#include "kernels/body_view.hpp"
+#include "kernels/contact_law.hpp"
+#include "kernels/prefetch.hpp"
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+
+namespace regolith {
+
+/// Models whose pairs can exert a force while apart declare `acts_apart = true`,
+/// an `apart_reach(geometry, params)` beyond which they cannot, and an
+/// `apart(gap, geometry, kinematics, params)` returning the force on i.
+template <class Model>
+concept ActsApart = requires {
+  requires Model::acts_apart;
+};
+
+/// Models that give their law for one lane of a batch:
+/// `lane(params, dt, LaneContact&)`.
+template <class Model>
+concept HasLaneLaw = requires(const typename Model::Params& p, LaneContact& c) {
+  Model::lane(p, 0.0, c);
+};
+
+/// Models that a batch can run: a lane law, no force apart, no rolling history.
+template <class Model>
+concept BatchedModel = HasLaneLaw<Model> && !ActsApart<Model> && !Model::keeps_rolling_torque;
+
+/// Touching pairs per batch: 64 keep the batch (about 17 kB) in the L1 cache.
+inline constexpr std::size_t kBatchPairs = 64;
+
+/// A batch's gathered inputs and its outputs, one array per component.
+struct PairBatch {
+  ContactId pair[kBatchPairs];
+  // In: centre offset j - i, the radii, each element's arm from its clump's
+  // centre, each clump's velocity and angular velocity, the spring.
+  alignas(64) double dx[kBatchPairs], dy[kBatchPairs], dz[kBatchPairs], dist2[kBatchPairs];
+  alignas(64) double ri[kBatchPairs], rj[kBatchPairs];
+  alignas(64) double aix[kBatchPairs], aiy[kBatchPairs], aiz[kBatchPairs];
+  alignas(64) double ajx[kBatchPairs], ajy[kBatchPairs], ajz[kBatchPairs];
+  alignas(64) double vix[kBatchPairs], viy[kBatchPairs], viz[kBatchPairs];
+  alignas(64) double vjx[kBatchPairs], vjy[kBatchPairs], vjz[kBatchPairs];
+  alignas(64) double wix[kBatchPairs], wiy[kBatchPairs], wiz[kBatchPairs];
+  alignas(64) double wjx[kBatchPairs], wjy[kBatchPairs], wjz[kBatchPairs];
+  // In and out: the spring.
+  alignas(64) double sx[kBatchPairs], sy[kBatchPairs], sz[kBatchPairs];
+  // Out: the force on i, the torques on j's clump and on i's, about their centres.
+  alignas(64) double fx[kBatchPairs], fy[kBatchPairs], fz[kBatchPairs];
+  alignas(64) double tjx[kBatchPairs], tjy[kBatchPairs], tjz[kBatchPairs];
+  alignas(64) double tix[kBatchPairs], tiy[kBatchPairs], tiz[kBatchPairs];
+};
+
+/// Lanes [0, n) of the batch: geometry, surface velocities and the law, in the
+/// order of the pair-by-pair pass.
+template <class Model>
+inline void evaluate_batch(PairBatch& b, std::size_t n, const typename Model::Params& params, double dt) {
+#pragma GCC ivdep
+  for (std::size_t k = 0; k < n; ++k) {
+    const double dist = std::sqrt(b.dist2[k]);
+    const double inverse = 1.0 / dist;
+    const double nx = b.dx[k] * inverse, ny = b.dy[k] * inverse, nz = b.dz[k] * inverse;
+    const double overlap = (b.ri[k] + b.rj[k]) - dist;
+    // Contact point halfway through the overlap; levers from each clump's centre.
+    const double arm_i = b.ri[k] - 0.5 * overlap;
+    const double arm_j = b.rj[k] - 0.5 * overlap;
+    const double lix = b.aix[k] + arm_i * nx, liy = b.aiy[k] + arm_i * ny, liz = b.aiz[k] + arm_i * nz;
+    const double ljx = b.ajx[k] - arm_j * nx, ljy = b.ajy[k] - arm_j * ny, ljz = b.ajz[k] - arm_j * nz;
+    // v + w x lever on each side.
+    const double uix = b.vix[k] + (b.wiy[k] * liz - b.wiz[k] * liy);
+    const double uiy = b.viy[k] + (b.wiz[k] * lix - b.wix[k] * liz);
+    const double uiz = b.viz[k] + (b.wix[k] * liy - b.wiy[k] * lix);
+    const double ujx = b.vjx[k] + (b.wjy[k] * ljz - b.wjz[k] * ljy);
+    const double ujy = b.vjy[k] + (b.wjz[k] * ljx - b.wjx[k] * ljz);
+    const double ujz = b.vjz[k] + (b.wjx[k] * ljy - b.wjy[k] * ljx);
+    LaneContact c{nx, ny, nz, overlap, ujx - uix, ujy - uiy, ujz - uiz, b.sx[k], b.sy[k], b.sz[k], 0.0, 0.0, 0.0};
+    Model::lane(params, dt, c);
+    b.sx[k] = c.sx;
+    b.sy[k] = c.sy;
+    b.sz[k] = c.sz;
+    b.fx[k] = c.fx;
+    b.fy[k] = c.fy;
+    b.fz[k] = c.fz;
+    // On j: F x lever_j (minus a zero couple); on i: lever_i x F (plus it).
+    b.tjx[k] = c.fy * ljz - c.fz * ljy;
+    b.tjy[k] = c.fz * ljx - c.fx * ljz;
+    b.tjz[k] = c.fx * ljy - c.fy * ljx;
+    b.tix[k] = (liy * c.fz - liz * c.fy) + 0.0;
+    b.tiy[k] = (liz * c.fx - lix * c.fz) + 0.0;
+    b.tiz[k] = (lix * c.fy - liy * c.fx) + 0.0;
+  }
+}
+
+/// The rows of clumps [begin, end) in batches, for the clump row sums only (the
+/// element sums go through the pair-by-pair pass).
+template <class Model>
+[[gnu::flatten]] void pair_force_batched_range(std::size_t begin, std::size_t end, const BodyView& body,
+                                               const typename Model::Params& model_params, double dt,
+                                               ContactStore& contacts, const ClumpRanges& clumps,
+                                               std::span<Vec3> clump_force, std::span<Vec3> clump_torque) {
+  const typename Model::Params params = model_params;
+  const BodyView view = body;
+  const std::span<const ElementId> first(contacts.first), second(contacts.second);
+  const std::span<const ContactId> row_start(contacts.row_start);
+  const std::span<const ImageShift> image_shift(contacts.image_shift);
+  const Vec3 period = contacts.period;
+  const std::span<Vec3> spring(contacts.tangential_spring);
+  const std::span<Vec3> force_on_first(contacts.force_on_first), torque_on_second(contacts.torque_on_second);
+  const std::span<std::uint8_t> live(contacts.slots_live);
+  if (begin == end) return;
+  const auto rows_end = [&](std::size_t c) { return row_start[clumps.first_element[c] + clumps.element_count[c]]; };
+  const std::size_t pairs_end = rows_end(end - 1);
+  const std::size_t pair_count = second.size();
+
+  PairBatch b;
+  // The clump whose rows the next touching pair belongs to, and its sums so far.
+  std::size_t c = begin;
+  std::size_t c_end = rows_end(c);
+  Vec3 sum_force = Vec3::Zero(), sum_torque = Vec3::Zero();
+  const auto close_clumps_before = [&](std::size_t p) {
+    while (p >= c_end) {
+      clump_force[c] = sum_force;
+      clump_torque[c] = sum_torque;
+      sum_force.setZero();
+      sum_torque.setZero();
+      if (++c == end) return;
+      c_end = rows_end(c);
+    }
+  };
+  std::size_t p = row_start[clumps.first_element[begin]];
+  while (p < pairs_end) {
+    // Up to kBatchPairs touching pairs, in list order.
+    std::size_t n = 0;
+    for (; p < pairs_end && n < kBatchPairs; ++p) {
+      if (p + kPrefetchAhead < pair_count) {
+        const ElementId ahead = second[p + kPrefetchAhead];
+        prefetch(view.element_position[ahead]);
+        prefetch(view.element_radius[ahead]);
+        const ClumpId owner = view.element_owner[ahead];
+        prefetch(view.clump_position[owner]);
+        prefetch(view.clump_velocity[owner]);
+        prefetch(view.clump_angular_velocity[owner]);
+      }
+      const ElementId i = first[p];
+      const ElementId j = second[p];
+      const Vec3 xi = view.element_position[i];
+      const Vec3 xj = view.element_position[j] + ContactStore::offset_of(image_shift[p], period);
+      const Vec3 d = xj - xi;
+      const double ri = view.element_radius[i];
+      const double rj = view.element_radius[j];
+      const double touch = ri + rj;
+      const double dist2 = d.squaredNorm();
+      if (dist2 >= touch * touch) {
+        // Apart: its zeros written once, when it parts.
+        if (live[p]) {
+          live[p] = 0;
+          spring[p].setZero();
+          force_on_first[p].setZero();
+          torque_on_second[p].setZero();
+        }
+        continue;
+      }
+      const ClumpId ci = view.element_owner[i];
+      const ClumpId cj = view.element_owner[j];
+      const Vec3 ai = xi - view.clump_position[ci];
+      const Vec3 aj = view.element_position[j] - view.clump_position[cj];
+      const Vec3& vi = view.clump_velocity[ci];
+      const Vec3& vj = view.clump_velocity[cj];
+      const Vec3& wi = view.clump_angular_velocity[ci];
+      const Vec3& wj = view.clump_angular_velocity[cj];
+      const Vec3& s = spring[p];
+      b.pair[n] = static_cast<ContactId>(p);
+      b.dx[n] = d.x(), b.dy[n] = d.y(), b.dz[n] = d.z(), b.dist2[n] = dist2;
+      b.ri[n] = ri, b.rj[n] = rj;
+      b.aix[n] = ai.x(), b.aiy[n] = ai.y(), b.aiz[n] = ai.z();
+      b.ajx[n] = aj.x(), b.ajy[n] = aj.y(), b.ajz[n] = aj.z();
+      b.vix[n] = vi.x(), b.viy[n] = vi.y(), b.viz[n] = vi.z();
+      b.vjx[n] = vj.x(), b.vjy[n] = vj.y(), b.vjz[n] = vj.z();
+      b.wix[n] = wi.x(), b.wiy[n] = wi.y(), b.wiz[n] = wi.z();
+      b.wjx[n] = wj.x(), b.wjy[n] = wj.y(), b.wjz[n] = wj.z();
+      b.sx[n] = s.x(), b.sy[n] = s.y(), b.sz[n] = s.z();
+      ++n;
+    }
+    evaluate_batch<Model>(b, n, params, dt);
+    for (std::size_t k = 0; k < n; ++k) {
+      const ContactId q = b.pair[k];
+      live[q] = 1;
+      spring[q] = Vec3(b.sx[k], b.sy[k], b.sz[k]);
+      const Vec3 force(b.fx[k], b.fy[k], b.fz[k]);
+      force_on_first[q] = force;
+      torque_on_second[q] = Vec3(b.tjx[k], b.tjy[k], b.tjz[k]);
+      close_clumps_before(q);
+      sum_force += force;
+      sum_torque += Vec3(b.tix[k], b.tiy[k], b.tiz[k]);
+    }
+  }
+  // The clumps after the last touching pair: every clump's rows end by pairs_end.
+  close_clumps_before(pairs_end);
+}
+
+}  // namespace regolith

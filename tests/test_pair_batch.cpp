@@ -1,0 +1,149 @@
+// The batched pair pass (kernels/pair_force_batch.hpp) runs the paper's law on
+// several pairs at once in vector registers. It must give the bits of the
+// pair-by-pair pass (kernels/pair_force_pass.hpp) in everything it writes:
+// each pair's force and torque slots, its spring and its live flag, and each
+// clump's row sums, on pairs that touch, stick, slide, part and touch through
+// a periodic image, at one thread and two.
+#include "support.hpp"
+
+#include "kernels/contact_models.hpp"
+
+#include <gtest/gtest.h>
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <vector>
+
+namespace regolith::test {
+namespace {
+
+static_assert(BatchedModel<LinearSpringDashpot>);
+// Models with a rolling history or a pull apart keep the pair-by-pair pass.
+static_assert(!BatchedModel<LinearWithTerms<true, false>>);
+static_assert(!BatchedModel<LinearWithTerms<false, true>>);
+static_assert(!BatchedModel<LinearWithTerms<true, true>>);
+
+std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+
+bool same_bits(const Vec3& a, const Vec3& b) {
+  return bits(a.x()) == bits(b.x()) && bits(a.y()) == bits(b.y()) && bits(a.z()) == bits(b.z());
+}
+
+/// Everything a pass writes.
+struct PassResult {
+  ContactStore contacts;
+  std::vector<Vec3> clump_force, clump_torque;
+};
+
+void expect_same(const PassResult& a, const PassResult& b, const char* what) {
+  for (std::size_t p = 0; p < a.contacts.size(); ++p) {
+    ASSERT_TRUE(same_bits(a.contacts.force_on_first[p], b.contacts.force_on_first[p])) << what << ": force, pair " << p;
+    ASSERT_TRUE(same_bits(a.contacts.torque_on_second[p], b.contacts.torque_on_second[p]))
+        << what << ": torque on second, pair " << p;
+    ASSERT_TRUE(same_bits(a.contacts.tangential_spring[p], b.contacts.tangential_spring[p]))
+        << what << ": spring, pair " << p;
+    ASSERT_EQ(a.contacts.slots_live[p], b.contacts.slots_live[p]) << what << ": live flag, pair " << p;
+  }
+  for (std::size_t c = 0; c < a.clump_force.size(); ++c) {
+    ASSERT_TRUE(same_bits(a.clump_force[c], b.clump_force[c])) << what << ": clump force " << c;
+    ASSERT_TRUE(same_bits(a.clump_torque[c], b.clump_torque[c])) << what << ": clump torque " << c;
+  }
+}
+
+TEST(PairBatch, GivesTheBitsOfThePairByPairPass) {
+  SimulationParams p = quiet_params(1e-6, table3_contact());
+  p.gravity = Vec3(0.0, 0.0, -200.0);
+  QuietSimulation q(p);
+  Simulation& sim = q.sim;
+  // Spheres and four-sphere clumps of mixed sizes in a box periodic along x
+  // and y, thrown at each other and spun, falling onto a floor.
+  const double r = 40e-6;
+  const double a = 2.6 * r;
+  const double length = 5.0 * a;
+  sim.set_periodic(0, 0.0, length);
+  sim.set_periodic(1, 0.0, length);
+  sim.add_wall(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ()));
+  std::mt19937 gen(5);
+  std::vector<TemplateId> kinds;
+  for (int k = 0; k < 4; ++k) kinds.push_back(sim.add_template(ClumpTemplate::sphere((0.6 + 0.15 * k) * r, kDensity)));
+  kinds.push_back(sim.add_template(four_sphere_clump(0.5 * r)));
+  for (int x = 0; x < 5; ++x)
+    for (int y = 0; y < 5; ++y)
+      for (int z = 0; z < 8; ++z) {
+        const Vec3 site((x + 0.5) * a, (y + 0.5) * a, (z + 1.0) * a);
+        const Vec3 v(uniform(gen, -0.05, 0.05), uniform(gen, -0.05, 0.05), uniform(gen, -0.05, 0.05));
+        const Vec3 w(uniform(gen, -800, 800), uniform(gen, -800, 800), uniform(gen, -800, 800));
+        sim.add_clump(kinds[(x + 2 * y + 3 * z) % kinds.size()], at(site, v, w));
+      }
+  sim.initialize();
+  ASSERT_TRUE(q.warnings.empty()) << q.warnings.front();
+
+  std::size_t touching = 0, sliding = 0, through_image = 0, parted = 0, batched_pairs = 0;
+  for (int round = 0; round < 10; ++round) {
+    sim.step(600);
+    const BodyView body{sim.elements().position, sim.elements().radius, sim.elements().owner,
+                        sim.clumps().position,   sim.clumps().velocity, sim.clumps().angular_velocity};
+    const ClumpRanges ranges{sim.clumps().first_element, sim.clumps().element_count};
+    const std::size_t clumps = sim.clumps().size();
+    // The list as the step left it, but every third pair marked live with
+    // stale slots and spring: those that are apart must be cleared as they part.
+    ContactStore base = sim.contacts();
+    ASSERT_EQ(base.slots_live.size(), base.size());
+    for (std::size_t k = 0; k < base.size(); k += 3)
+      if (!base.slots_live[k]) {
+        base.slots_live[k] = 1;
+        base.force_on_first[k] = base.torque_on_second[k] = base.tangential_spring[k] = Vec3::Constant(1.0);
+      }
+    const auto run = [&](auto&& pass) {
+      PassResult out{base, std::vector<Vec3>(clumps), std::vector<Vec3>(clumps)};
+      pass(out);
+      return out;
+    };
+    const PassResult pair_by_pair = run([&](PassResult& out) {
+      pair_force_range<LinearSpringDashpot, false>(0, clumps, body, p.contact, p.time_step, out.contacts,
+                                                   RowSums{ranges, out.clump_force, out.clump_torque, {}, {}});
+    });
+    const PassResult batched = run([&](PassResult& out) {
+      pair_force_batched_range<LinearSpringDashpot>(0, clumps, body, p.contact, p.time_step, out.contacts, ranges,
+                                                    out.clump_force, out.clump_torque);
+    });
+    expect_same(pair_by_pair, batched, "batched, one range");
+    // The pass as the engine calls it, split between threads in ranges of clumps.
+    for (int threads : {1, 2}) {
+      const PassResult pass = run([&](PassResult& out) {
+        pair_force_pass<LinearSpringDashpot>(Executor(threads), body, p.contact, p.time_step, out.contacts,
+                                             RowSums{ranges, out.clump_force, out.clump_torque, {}, {}});
+      });
+      expect_same(pair_by_pair, pass, threads == 1 ? "pass, 1 thread" : "pass, 2 threads");
+    }
+    // What the rounds covered.
+    const ContactStore& after = pair_by_pair.contacts;
+    for (std::size_t k = 0; k < after.size(); ++k) {
+      const bool touches = !after.force_on_first[k].isZero(0.0);
+      parted += base.slots_live[k] && !after.slots_live[k];
+      if (!touches) continue;
+      ++touching;
+      const ImageShift& s = after.image_shift[k];
+      through_image += s[0] != 0 || s[1] != 0 || s[2] != 0;
+      const Vec3 d =
+          sim.elements().position[after.second[k]] + after.image_offset(k) - sim.elements().position[after.first[k]];
+      const Vec3 n = d.normalized();
+      const Vec3& f = after.force_on_first[k];
+      const double fn = -f.dot(n);
+      const Vec3 ft = f + fn * n;
+      sliding += fn > 0.0 && ft.norm() >= p.contact.friction * fn * (1.0 - 1e-9);
+    }
+    batched_pairs += base.size();
+  }
+  std::printf("%zu candidate pairs over 10 rounds: %zu touching (%zu sliding, %zu through an image), %zu parted\n",
+              batched_pairs, touching, sliding, through_image, parted);
+  EXPECT_GT(touching, 500u);
+  EXPECT_GT(sliding, 20u);
+  EXPECT_GT(through_image, 20u);
+  EXPECT_GT(parted, 5u);
+}
+
+}  // namespace
+}  // namespace regolith::test
