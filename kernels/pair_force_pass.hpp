@@ -3,7 +3,9 @@
 // force, and the torque on its second element's clump, go to the pair's own
 // slot for the column sums; the torque on the first element's clump is summed
 // in registers with the clump's other rows and written once per clump (no
-// atomics, no locks), for any contact model.
+// atomics, no locks), for any contact model. Models with a lane law run in
+// batches (kernels/pair_force_batch.hpp), with the same bits, except on the
+// steps that also want the element sums.
 #pragma once
 
 #include "engine/contact_store.hpp"
