@@ -13,7 +13,7 @@
 #include "engine/contact_store.hpp"
 #include "kernels/body_view.hpp"
 #include "kernels/contact_law.hpp"
-#include "kernels/prefetch.hpp"
+#include "kernels/pair_geometry.hpp"
 
 #include <cmath>
 #include <cstddef>
@@ -123,7 +123,6 @@ template <class Model>
   if (begin == end) return;
   const auto rows_end = [&](std::size_t c) { return row_start[clumps.first_element[c] + clumps.element_count[c]]; };
   const std::size_t pairs_end = rows_end(end - 1);
-  const std::size_t pair_count = second.size();
 
   PairBatch b;
   // The clump whose rows the next touching pair belongs to, and its sums so far.
@@ -145,24 +144,10 @@ template <class Model>
     // Up to kBatchPairs touching pairs, in list order.
     std::size_t n = 0;
     for (; p < pairs_end && n < kBatchPairs; ++p) {
-      if (p + kPrefetchAhead < pair_count) {
-        const ElementId ahead = second[p + kPrefetchAhead];
-        prefetch(view.element_position[ahead]);
-        prefetch(view.element_radius[ahead]);
-        const ClumpId owner = view.element_owner[ahead];
-        prefetch(view.clump_position[owner]);
-        prefetch(view.clump_velocity[owner]);
-        prefetch(view.clump_angular_velocity[owner]);
-      }
+      prefetch_second_ahead(view, second, p);
       const ElementId i = first[p];
       const ElementId j = second[p];
-      const Vec3 xi = view.element_position[i];
-      const Vec3 xj = view.element_position[j] + ContactStore::offset_of(image_shift[p], period);
-      const Vec3 d = xj - xi;
-      const double ri = view.element_radius[i];
-      const double rj = view.element_radius[j];
-      const double touch = ri + rj;
-      const double dist2 = d.squaredNorm();
+      const auto [xi, d, ri, rj, touch, dist2] = pair_reach(view, i, j, image_shift[p], period);
       if (dist2 >= touch * touch) {
         // Apart: its zeros written once, when it parts.
         if (live[p]) {

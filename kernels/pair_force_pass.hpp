@@ -12,7 +12,7 @@
 #include "engine/parallel.hpp"
 #include "kernels/body_view.hpp"
 #include "kernels/pair_force_batch.hpp"
-#include "kernels/prefetch.hpp"
+#include "kernels/pair_geometry.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -64,13 +64,7 @@ template <class Model, bool kElementSums>
   // i's clump in `force` and `torque` where the result says so.
   const auto evaluate = [&](std::size_t p, ElementId i, Vec3& force, Vec3& torque) {
     const ElementId j = second[p];
-    const Vec3 xi = view.element_position[i];
-    const Vec3 xj = view.element_position[j] + ContactStore::offset_of(image_shift[p], period);
-    const Vec3 d = xj - xi;
-    const double ri = view.element_radius[i];
-    const double rj = view.element_radius[j];
-    const double touch = ri + rj;
-    const double dist2 = d.squaredNorm();
+    const auto [xi, d, ri, rj, touch, dist2] = pair_reach(view, i, j, image_shift[p], period);
     if (dist2 >= touch * touch) {
       // Apart: the contact is over and its tangential spring released. Slots
       // already zero are left alone (a model with a neck may pull apart pairs,
@@ -119,19 +113,6 @@ template <class Model, bool kElementSums>
     torque = lever_i.cross(f.force_on_i) + f.couple_on_i;
     return RowTerm::force_and_torque;
   };
-  // Pair p + kPrefetchAhead's second element and its clump, asked for now:
-  // its state is a gather that the hardware prefetcher cannot foresee.
-  const std::size_t pair_count = second.size();
-  const auto prefetch_ahead = [&](std::size_t p) {
-    if (p + kPrefetchAhead >= pair_count) return;
-    const ElementId j = second[p + kPrefetchAhead];
-    prefetch(view.element_position[j]);
-    prefetch(view.element_radius[j]);
-    const ClumpId c = view.element_owner[j];
-    prefetch(view.clump_position[c]);
-    prefetch(view.clump_velocity[c]);
-    prefetch(view.clump_angular_velocity[c]);
-  };
   const auto add = [](RowTerm term, const Vec3& force, const Vec3& torque, Vec3& f, Vec3& t) {
     if (term == RowTerm::none) return;
     f += force;
@@ -148,7 +129,7 @@ template <class Model, bool kElementSums>
         Vec3 element_force = Vec3::Zero();
         Vec3 element_torque = Vec3::Zero();
         for (ContactId p = row_start[i]; p < row_start[i + 1]; ++p) {
-          prefetch_ahead(p);
+          prefetch_second_ahead(view, second, p);
           const RowTerm term = evaluate(p, i, force, torque);
           add(term, force, torque, clump_force, clump_torque);
           add(term, force, torque, element_force, element_torque);
@@ -161,7 +142,7 @@ template <class Model, bool kElementSums>
       // and each loop's exit is a branch the predictor misses.
       const ContactId rows_end = row_start[last_element];
       for (ContactId p = row_start[first_element]; p < rows_end; ++p) {
-        prefetch_ahead(p);
+        prefetch_second_ahead(view, second, p);
         add(evaluate(p, first[p], force, torque), force, torque, clump_force, clump_torque);
       }
     }
