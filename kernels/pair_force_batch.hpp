@@ -68,7 +68,9 @@ struct PairBatch {
 /// order of the pair-by-pair pass.
 template <class Model>
 inline void evaluate_batch(PairBatch& b, std::size_t n, const typename Model::Params& params, double dt) {
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC ivdep
+#endif
   for (std::size_t k = 0; k < n; ++k) {
     const double dist = std::sqrt(b.dist2[k]);
     const double inverse = 1.0 / dist;
