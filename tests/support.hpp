@@ -7,7 +7,9 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -102,6 +104,12 @@ inline Vec3 pair_force_on_first(const Simulation& sim, ElementId lo, ElementId h
   Vec3 f = Vec3::Zero();
   for (std::size_t p : contacts_between(sim, lo, hi)) f += sim.contacts().force_on_first[p];
   return f;
+}
+
+/// A double's bit pattern, for tests that compare results bit for bit.
+inline std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
+inline bool same_bits(const Vec3& a, const Vec3& b) {
+  return bits(a.x()) == bits(b.x()) && bits(a.y()) == bits(b.y()) && bits(a.z()) == bits(b.z());
 }
 
 inline double relative_error(double measured, double expected) {

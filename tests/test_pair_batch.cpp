@@ -25,12 +25,6 @@ static_assert(!BatchedModel<LinearWithTerms<true, false>>);
 static_assert(!BatchedModel<LinearWithTerms<false, true>>);
 static_assert(!BatchedModel<LinearWithTerms<true, true>>);
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
-
-bool same_bits(const Vec3& a, const Vec3& b) {
-  return bits(a.x()) == bits(b.x()) && bits(a.y()) == bits(b.y()) && bits(a.z()) == bits(b.z());
-}
-
 /// Everything a pass writes.
 struct PassResult {
   ContactStore contacts;

@@ -46,8 +46,6 @@ struct Sums {
   std::vector<Vec3> clump_force, clump_torque, element_force, element_torque;
 };
 
-std::uint64_t bits(double v) { return std::bit_cast<std::uint64_t>(v); }
-
 void expect_same_bits(const Vec3& a, const Vec3& b, const char* what, std::size_t k) {
   for (int d = 0; d < 3; ++d) ASSERT_EQ(bits(a[d]), bits(b[d])) << what << " " << k << " component " << d;
 }
