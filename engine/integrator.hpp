@@ -127,6 +127,19 @@ inline void drift_clump(ClumpStore& clumps, std::size_t c, double dt) {
   drift_rotation(clumps, c, RotationMatrix::of(clumps.orientation[c]), Xyz::of(clumps.angular_velocity[c]), dt);
 }
 
+/// Element e's record (ElementRecord) from its centre x and its clump c, if
+/// the store keeps records (a store without them leaves the pair pass to go
+/// pair by pair).
+inline void write_element_record(ElementStore& elements, std::size_t e, const Vec3& x, const ClumpStore& clumps,
+                                 std::size_t c) {
+  if (elements.record.size() != elements.position.size()) return;
+  const Vec3& v = clumps.velocity[c];
+  const Vec3& w = clumps.angular_velocity[c];
+  const Vec3 arm = x - clumps.position[c];
+  elements.record[e] = {x.x(),   x.y(),   x.z(),  elements.radius[e], v.x(), v.y(), v.z(), w.x(), w.y(), w.z(),
+                        arm.x(), arm.y(), arm.z()};
+}
+
 /// One clump's element positions, x = X + R b with r = R(q); returns the largest
 /// squared distance of its elements from `reference` (the positions at the last rebuild).
 inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, const RotationMatrix& r,
@@ -145,6 +158,7 @@ inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, cons
     x.store(position[e]);
     moved = std::max(moved, (x - Xyz::of(reference[e])).squared_norm());
   }
+  for (ElementId e = first; e < last; ++e) write_element_record(elements, e, position[e], clumps, c);
   return moved;
 }
 
@@ -154,6 +168,7 @@ inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, Elem
   const ElementId first = clumps.first_element[c];
   if (clumps.element_count[c] == 1 && elements.body_offset[first].isZero()) {
     elements.position[first] = clumps.position[c];
+    write_element_record(elements, first, elements.position[first], clumps, c);
     return (elements.position[first] - reference[first]).squaredNorm();
   }
   return place_clump_elements(clumps, c, RotationMatrix::of(clumps.orientation[c]), elements, reference);
@@ -193,8 +208,10 @@ void half_kick(const Executor& exec, ClumpStore& clumps, const Vec3& gravity, do
 /// x += v dt and the free rotation over dt, for every clump that is not fixed.
 void drift(const Executor& exec, ClumpStore& clumps, double dt);
 
-/// Element positions from their clumps: x = X + R b.
+/// Element positions from their clumps: x = X + R b; and their records.
 void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore& elements);
+/// Every element's record from the elements' and clumps' state as it is.
+void fill_element_records(const Executor& exec, const ClumpStore& clumps, ElementStore& elements);
 
 /// How stale the contact list may be, from each clump's largest displacement d
 /// of an element since the last rebuild and its margin m (its share of the

@@ -21,8 +21,8 @@ std::size_t wall_slot_bytes(const WallSlotList& w) {
 MemoryUse Simulation::memory_use() const {
   MemoryUse m;
   const ElementStore& e = elements_;
-  m.elements = reserved_bytes(e.position, e.radius, e.owner, e.body_offset, e.force, e.torque, position_at_rebuild_,
-                              reach_radius_);
+  m.elements = reserved_bytes(e.position, e.radius, e.owner, e.body_offset, e.force, e.torque, e.record,
+                              position_at_rebuild_, reach_radius_);
   const ClumpStore& c = clumps_;
   m.clumps =
       reserved_bytes(c.position, c.orientation, c.velocity, c.angular_velocity, c.mass, c.inertia, c.inverse_inertia,

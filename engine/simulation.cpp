@@ -190,6 +190,7 @@ void Simulation::initialize() {
       }
   }
 
+  elements_.record.resize(elements_.size());
   elements_.shrink_to_fit();
   clumps_.shrink_to_fit();
   wall_slots_ = spare_wall_slots_ = WallSlotList{};
@@ -204,8 +205,8 @@ void Simulation::initialize() {
 }
 
 BodyView Simulation::body_view() const {
-  return {elements_.position, elements_.radius, elements_.owner,
-          clumps_.position,   clumps_.velocity, clumps_.angular_velocity};
+  return {elements_.position, elements_.radius,         elements_.owner, clumps_.position,
+          clumps_.velocity,   clumps_.angular_velocity, elements_.record};
 }
 
 void Simulation::wall_passes(const BodyView& body, double dt) {
@@ -344,6 +345,9 @@ void Simulation::pair_pass(double dt, bool keep_element_sums) {
 }
 
 void Simulation::compute_contact_forces(double elapsed) {
+  // The records as the state is now (a step's placement writes them, but not
+  // every caller comes straight from one).
+  fill_element_records(exec_, clumps_, elements_);
   pair_pass(elapsed, true);
   update_wall_activity();
   wall_passes(body_view(), elapsed);

@@ -3,6 +3,7 @@
 // stores themselves.
 #pragma once
 
+#include "engine/element_store.hpp"
 #include "engine/types.hpp"
 
 #include <cstdint>
@@ -25,6 +26,10 @@ struct BodyView {
   std::span<const Vec3> clump_position;
   std::span<const Vec3> clump_velocity;
   std::span<const Vec3> clump_angular_velocity;
+  /// The elements' records (engine/element_store.hpp), current for this state,
+  /// or empty: the batched pair pass reads them, and without them the pair
+  /// pass goes pair by pair.
+  std::span<const ElementRecord> element_record = {};
 
   /// Velocity of the material point at world position p of the clump owning e,
   /// where arm = p - clump centre.

@@ -30,6 +30,25 @@ inline PairReach pair_reach(const BodyView& view, ElementId i, ElementId j, cons
   return {xi, d, ri, rj, ri + rj, d.squaredNorm()};
 }
 
+/// The same from the elements' records (the batched pass), by the same
+/// operations on the same values.
+inline PairReach pair_reach(const ElementRecord& a, const ElementRecord& b, const ImageShift& shift,
+                            const Vec3& period) {
+  const Vec3 xi(a.x, a.y, a.z);
+  const Vec3 xj = Vec3(b.x, b.y, b.z) + ContactStore::offset_of(shift, period);
+  const Vec3 d = xj - xi;
+  return {xi, d, a.radius, b.radius, a.radius + b.radius, d.squaredNorm()};
+}
+
+/// Pair p + kPrefetchAhead's record of its second element, asked for now.
+inline void prefetch_record_ahead(std::span<const ElementRecord> record, std::span<const ElementId> second,
+                                  std::size_t p) {
+  if (p + kPrefetchAhead >= second.size()) return;
+  const char* r = reinterpret_cast<const char*>(&record[second[p + kPrefetchAhead]]);
+  prefetch(*r);
+  prefetch(*(r + 64));
+}
+
 /// Pair p + kPrefetchAhead's second element and its clump, asked for now: its
 /// state is a gather that the hardware prefetcher cannot foresee.
 inline void prefetch_second_ahead(const BodyView& view, std::span<const ElementId> second, std::size_t p) {

@@ -6,10 +6,12 @@
 // a periodic image, at one thread and two.
 #include "support.hpp"
 
+#include "engine/integrator.hpp"
 #include "kernels/contact_models.hpp"
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -77,8 +79,13 @@ TEST(PairBatch, GivesTheBitsOfThePairByPairPass) {
   std::size_t touching = 0, sliding = 0, through_image = 0, parted = 0, batched_pairs = 0;
   for (int round = 0; round < 10; ++round) {
     sim.step(600);
-    const BodyView body{sim.elements().position, sim.elements().radius, sim.elements().owner,
-                        sim.clumps().position,   sim.clumps().velocity, sim.clumps().angular_velocity};
+    // The records for the state as the step left it (after its closing half
+    // kick, which the records follow only at the next placement).
+    ElementStore elements = sim.elements();
+    fill_element_records(Executor(1), sim.clumps(), elements);
+    const BodyView body{elements.position,     elements.radius,       elements.owner,
+                        sim.clumps().position, sim.clumps().velocity, sim.clumps().angular_velocity,
+                        elements.record};
     const ClumpRanges ranges{sim.clumps().first_element, sim.clumps().element_count};
     const std::size_t clumps = sim.clumps().size();
     // The list as the step left it, but every third pair marked live with
@@ -137,6 +144,45 @@ TEST(PairBatch, GivesTheBitsOfThePairByPairPass) {
   EXPECT_GT(sliding, 20u);
   EXPECT_GT(through_image, 20u);
   EXPECT_GT(parted, 5u);
+}
+
+// The step's placement (kick_drift_place) writes every element's record as
+// fill_element_records would from the state it leaves: spheres, clumps with
+// unequal moments (solved four at a time) and a fixed clump.
+TEST(ElementRecords, PlacementLeavesThemCurrent) {
+  QuietSimulation q(quiet_params(1e-6, table3_contact()));
+  Simulation& sim = q.sim;
+  const TemplateId sphere = sim.add_template(ClumpTemplate::sphere(40e-6, kDensity));
+  const TemplateId clump = sim.add_template(four_sphere_clump(20e-6));
+  std::mt19937 gen(11);
+  for (int k = 0; k < 11; ++k) {
+    const Vec3 v(uniform(gen, -0.05, 0.05), uniform(gen, -0.05, 0.05), uniform(gen, -0.05, 0.05));
+    const Vec3 w(uniform(gen, -800, 800), uniform(gen, -800, 800), uniform(gen, -800, 800));
+    sim.add_clump(k % 3 == 0 ? sphere : clump, at(Vec3(200e-6 * k, 0.0, 0.0), v, w));
+  }
+  sim.set_fixed(4, true);
+  sim.initialize();
+  ClumpStore clumps = sim.clumps();
+  ElementStore elements = sim.elements();
+  for (std::size_t c = 0; c < clumps.size(); ++c) clumps.force[c] = clumps.torque[c] = Vec3(1e-9, -2e-9, 3e-9);
+  const std::vector<Vec3> reference = elements.position;
+  const std::vector<double> margin(clumps.size(), 1e-6);
+  for (int threads : {1, 2}) {
+    kick_drift_place(Executor(threads), clumps, elements, Vec3(0, 0, -9.81), 0.5e-6, 1e-6, reference, margin);
+    ElementStore fresh = elements;
+    fill_element_records(Executor(1), clumps, fresh);
+    for (std::size_t e = 0; e < elements.size(); ++e) {
+      const ElementRecord& a = elements.record[e];
+      const ElementRecord& b = fresh.record[e];
+      const std::array<double, 13> x{a.x, a.y, a.z, a.radius, a.vx, a.vy, a.vz, a.wx, a.wy, a.wz, a.ax, a.ay, a.az};
+      const std::array<double, 13> y{b.x, b.y, b.z, b.radius, b.vx, b.vy, b.vz, b.wx, b.wy, b.wz, b.ax, b.ay, b.az};
+      for (std::size_t k = 0; k < x.size(); ++k)
+        ASSERT_EQ(std::bit_cast<std::uint64_t>(x[k]), std::bit_cast<std::uint64_t>(y[k]))
+            << "element " << e << ", field " << k << ", " << threads << " thread(s)";
+    }
+  }
+  // The clumps moved and turned: the records are not those of the initial state.
+  EXPECT_NE(elements.record[1].wx, sim.elements().record[1].wx);
 }
 
 }  // namespace
