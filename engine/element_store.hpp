@@ -29,7 +29,7 @@ struct ElementStore {
   std::vector<Vec3> body_offset;      // centre in the owner's principal body frame, m
   std::vector<Vec3> force;            // total force on the element, N
   std::vector<Vec3> torque;           // torque about the element centre, N m
-  std::vector<ElementRecord> record;  // one per element (Simulation::initialize sizes it) or none
+  std::vector<ElementRecord> record;  // one per element, or none (Simulation::initialize decides)
 
   std::size_t size() const { return position.size(); }
   /// Gives back the slack of growing element by element, once set-up is done.

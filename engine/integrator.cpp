@@ -76,12 +76,13 @@ void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore
     const ElementId first = clumps.first_element[c];
     for (ElementId e = first; e < first + clumps.element_count[c]; ++e) {
       (centre + r * Xyz::of(elements.body_offset[e])).store(elements.position[e]);
-      write_element_record(elements, e, elements.position[e], clumps, c);
+      if (keeps_records(elements)) write_element_record(elements, e, elements.position[e], clumps, c);
     }
   });
 }
 
 void fill_element_records(const Executor& exec, const ClumpStore& clumps, ElementStore& elements) {
+  if (!keeps_records(elements)) return;
   exec.for_each(elements.size(), 4096, [&](std::size_t e) {
     write_element_record(elements, e, elements.position[e], clumps, elements.owner[e]);
   });

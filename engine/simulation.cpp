@@ -190,7 +190,11 @@ void Simulation::initialize() {
       }
   }
 
-  elements_.record.resize(elements_.size());
+  // Element records pay where most clumps are single spheres: each costs an
+  // element's placement two cache lines written, and saves its pairs' gathers
+  // from six arrays. With ten spheres to a clump, the clumps' pairs are too
+  // few to repay it (docs/benchmarks.md, twenty-second round).
+  if (2 * clumps_.size() >= elements_.size()) elements_.record.resize(elements_.size());
   elements_.shrink_to_fit();
   clumps_.shrink_to_fit();
   wall_slots_ = spare_wall_slots_ = WallSlotList{};

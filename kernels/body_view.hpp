@@ -27,8 +27,8 @@ struct BodyView {
   std::span<const Vec3> clump_velocity;
   std::span<const Vec3> clump_angular_velocity;
   /// The elements' records (engine/element_store.hpp), current for this state,
-  /// or empty: the batched pair pass reads them, and without them the pair
-  /// pass goes pair by pair.
+  /// or empty: the batched pair pass reads them where it has them, and the
+  /// arrays above otherwise.
   std::span<const ElementRecord> element_record = {};
 
   /// Velocity of the material point at world position p of the clump owning e,

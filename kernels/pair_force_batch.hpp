@@ -106,16 +106,49 @@ inline void evaluate_batch(PairBatch& b, std::size_t n, const typename Model::Pa
   }
 }
 
+/// Lane n's arms, velocities and angular velocities for elements i and j (xi:
+/// i's centre), from the elements' records or from the element and clump arrays.
+template <bool kRecords>
+inline void gather_lane_motion(PairBatch& b, std::size_t n, const BodyView& view, ElementId i, ElementId j,
+                               const Vec3& xi) {
+  if constexpr (kRecords) {
+    const ElementRecord& ei = view.element_record[i];
+    const ElementRecord& ej = view.element_record[j];
+    b.aix[n] = ei.ax, b.aiy[n] = ei.ay, b.aiz[n] = ei.az;
+    b.ajx[n] = ej.ax, b.ajy[n] = ej.ay, b.ajz[n] = ej.az;
+    b.vix[n] = ei.vx, b.viy[n] = ei.vy, b.viz[n] = ei.vz;
+    b.vjx[n] = ej.vx, b.vjy[n] = ej.vy, b.vjz[n] = ej.vz;
+    b.wix[n] = ei.wx, b.wiy[n] = ei.wy, b.wiz[n] = ei.wz;
+    b.wjx[n] = ej.wx, b.wjy[n] = ej.wy, b.wjz[n] = ej.wz;
+  } else {
+    const ClumpId ci = view.element_owner[i];
+    const ClumpId cj = view.element_owner[j];
+    const Vec3 ai = xi - view.clump_position[ci];
+    const Vec3 aj = view.element_position[j] - view.clump_position[cj];
+    const Vec3& vi = view.clump_velocity[ci];
+    const Vec3& vj = view.clump_velocity[cj];
+    const Vec3& wi = view.clump_angular_velocity[ci];
+    const Vec3& wj = view.clump_angular_velocity[cj];
+    b.aix[n] = ai.x(), b.aiy[n] = ai.y(), b.aiz[n] = ai.z();
+    b.ajx[n] = aj.x(), b.ajy[n] = aj.y(), b.ajz[n] = aj.z();
+    b.vix[n] = vi.x(), b.viy[n] = vi.y(), b.viz[n] = vi.z();
+    b.vjx[n] = vj.x(), b.vjy[n] = vj.y(), b.vjz[n] = vj.z();
+    b.wix[n] = wi.x(), b.wiy[n] = wi.y(), b.wiz[n] = wi.z();
+    b.wjx[n] = wj.x(), b.wjy[n] = wj.y(), b.wjz[n] = wj.z();
+  }
+}
+
 /// The rows of clumps [begin, end) in batches, for the clump row sums only (the
-/// element sums go through the pair-by-pair pass). Reads the elements' state
-/// from body.element_record, which must be current.
-template <class Model>
-[[gnu::flatten]] void pair_force_batched_range(std::size_t begin, std::size_t end, const BodyView& body,
-                                               const typename Model::Params& model_params, double dt,
-                                               ContactStore& contacts, const ClumpRanges& clumps,
-                                               std::span<Vec3> clump_force, std::span<Vec3> clump_torque) {
+/// element sums go through the pair-by-pair pass). kRecords: the elements'
+/// state is read from body.element_record, which must be current; otherwise
+/// from the element and clump arrays.
+template <class Model, bool kRecords>
+[[gnu::flatten]] void pair_force_batched_rows(std::size_t begin, std::size_t end, const BodyView& body,
+                                              const typename Model::Params& model_params, double dt,
+                                              ContactStore& contacts, const ClumpRanges& clumps,
+                                              std::span<Vec3> clump_force, std::span<Vec3> clump_torque) {
   const typename Model::Params params = model_params;
-  const std::span<const ElementRecord> record = body.element_record;
+  const BodyView view = body;
   const std::span<const ElementId> first(contacts.first), second(contacts.second);
   const std::span<const ContactId> row_start(contacts.row_start);
   const std::span<const ImageShift> image_shift(contacts.image_shift);
@@ -147,10 +180,15 @@ template <class Model>
     // Up to kBatchPairs touching pairs, in list order.
     std::size_t n = 0;
     for (; p < pairs_end && n < kBatchPairs; ++p) {
-      prefetch_record_ahead(record, second, p);
-      const ElementRecord& ei = record[first[p]];
-      const ElementRecord& ej = record[second[p]];
-      const auto [xi, d, ri, rj, touch, dist2] = pair_reach(ei, ej, image_shift[p], period);
+      const ElementId i = first[p];
+      const ElementId j = second[p];
+      if constexpr (kRecords)
+        prefetch_record_ahead(view.element_record, second, p);
+      else
+        prefetch_second_ahead(view, second, p);
+      const auto [xi, d, ri, rj, touch, dist2] =
+          kRecords ? pair_reach(view.element_record[i], view.element_record[j], image_shift[p], period)
+                   : pair_reach(view, i, j, image_shift[p], period);
       if (dist2 >= touch * touch) {
         // Apart: its zeros written once, when it parts.
         if (live[p]) {
@@ -165,12 +203,7 @@ template <class Model>
       b.pair[n] = static_cast<ContactId>(p);
       b.dx[n] = d.x(), b.dy[n] = d.y(), b.dz[n] = d.z(), b.dist2[n] = dist2;
       b.ri[n] = ri, b.rj[n] = rj;
-      b.aix[n] = ei.ax, b.aiy[n] = ei.ay, b.aiz[n] = ei.az;
-      b.ajx[n] = ej.ax, b.ajy[n] = ej.ay, b.ajz[n] = ej.az;
-      b.vix[n] = ei.vx, b.viy[n] = ei.vy, b.viz[n] = ei.vz;
-      b.vjx[n] = ej.vx, b.vjy[n] = ej.vy, b.vjz[n] = ej.vz;
-      b.wix[n] = ei.wx, b.wiy[n] = ei.wy, b.wiz[n] = ei.wz;
-      b.wjx[n] = ej.wx, b.wjy[n] = ej.wy, b.wjz[n] = ej.wz;
+      gather_lane_motion<kRecords>(b, n, view, i, j, xi);
       b.sx[n] = s.x(), b.sy[n] = s.y(), b.sz[n] = s.z();
       ++n;
     }
@@ -189,6 +222,18 @@ template <class Model>
   }
   // The clumps after the last touching pair: every clump's rows end by pairs_end.
   close_clumps_before(pairs_end);
+}
+
+/// pair_force_batched_rows, from the elements' records where body has them
+/// (one per element, current), else from the arrays.
+template <class Model>
+void pair_force_batched_range(std::size_t begin, std::size_t end, const BodyView& body,
+                              const typename Model::Params& params, double dt, ContactStore& contacts,
+                              const ClumpRanges& clumps, std::span<Vec3> clump_force, std::span<Vec3> clump_torque) {
+  if (!body.element_record.empty() && body.element_record.size() == body.element_position.size())
+    pair_force_batched_rows<Model, true>(begin, end, body, params, dt, contacts, clumps, clump_force, clump_torque);
+  else
+    pair_force_batched_rows<Model, false>(begin, end, body, params, dt, contacts, clumps, clump_force, clump_torque);
 }
 
 }  // namespace regolith

@@ -170,7 +170,7 @@ void pair_force_pass(const Executor& exec, const BodyView& body, const typename 
   const std::size_t pairs_per_clump = clumps == 0 ? 1 : std::max<std::size_t>(1, contacts.size() / clumps);
   exec.for_range(clumps, std::max<std::size_t>(1, 4096 / pairs_per_clump), [&](std::size_t begin, std::size_t end) {
     if constexpr (BatchedModel<Model>) {
-      if (sums.element_force.empty() && body.element_record.size() == body.element_position.size())
+      if (sums.element_force.empty())
         return pair_force_batched_range<Model>(begin, end, body, params, dt, contacts, sums.clumps, sums.clump_force,
                                                sums.clump_torque);
     }

@@ -81,11 +81,15 @@ TEST(PairBatch, GivesTheBitsOfThePairByPairPass) {
     sim.step(600);
     // The records for the state as the step left it (after its closing half
     // kick, which the records follow only at the next placement).
+    // A bed of clumps keeps none (Simulation::initialize); this copy does.
     ElementStore elements = sim.elements();
+    elements.record.resize(elements.size());
     fill_element_records(Executor(1), sim.clumps(), elements);
     const BodyView body{elements.position,     elements.radius,       elements.owner,
-                        sim.clumps().position, sim.clumps().velocity, sim.clumps().angular_velocity,
-                        elements.record};
+                        sim.clumps().position, sim.clumps().velocity, sim.clumps().angular_velocity};
+    const BodyView with_records{body.element_position, body.element_radius, body.element_owner,
+                                body.clump_position,   body.clump_velocity, body.clump_angular_velocity,
+                                elements.record};
     const ClumpRanges ranges{sim.clumps().first_element, sim.clumps().element_count};
     const std::size_t clumps = sim.clumps().size();
     // The list as the step left it, but every third pair marked live with
@@ -106,18 +110,22 @@ TEST(PairBatch, GivesTheBitsOfThePairByPairPass) {
       pair_force_range<LinearSpringDashpot, false>(0, clumps, body, p.contact, p.time_step, out.contacts,
                                                    RowSums{ranges, out.clump_force, out.clump_torque, {}, {}});
     });
-    const PassResult batched = run([&](PassResult& out) {
-      pair_force_batched_range<LinearSpringDashpot>(0, clumps, body, p.contact, p.time_step, out.contacts, ranges,
-                                                    out.clump_force, out.clump_torque);
-    });
-    expect_same(pair_by_pair, batched, "batched, one range");
-    // The pass as the engine calls it, split between threads in ranges of clumps.
-    for (int threads : {1, 2}) {
-      const PassResult pass = run([&](PassResult& out) {
-        pair_force_pass<LinearSpringDashpot>(Executor(threads), body, p.contact, p.time_step, out.contacts,
-                                             RowSums{ranges, out.clump_force, out.clump_torque, {}, {}});
+    // The batch reading the arrays, then the records.
+    for (const BodyView* source : {&body, &with_records}) {
+      const bool records = source == &with_records;
+      const PassResult batched = run([&](PassResult& out) {
+        pair_force_batched_range<LinearSpringDashpot>(0, clumps, *source, p.contact, p.time_step, out.contacts, ranges,
+                                                      out.clump_force, out.clump_torque);
       });
-      expect_same(pair_by_pair, pass, threads == 1 ? "pass, 1 thread" : "pass, 2 threads");
+      expect_same(pair_by_pair, batched, records ? "batched from records, one range" : "batched, one range");
+      // The pass as the engine calls it, split between threads in ranges of clumps.
+      for (int threads : {1, 2}) {
+        const PassResult pass = run([&](PassResult& out) {
+          pair_force_pass<LinearSpringDashpot>(Executor(threads), *source, p.contact, p.time_step, out.contacts,
+                                               RowSums{ranges, out.clump_force, out.clump_torque, {}, {}});
+        });
+        expect_same(pair_by_pair, pass, threads == 1 ? "pass, 1 thread" : "pass, 2 threads");
+      }
     }
     // What the rounds covered.
     const ContactStore& after = pair_by_pair.contacts;
@@ -164,6 +172,9 @@ TEST(ElementRecords, PlacementLeavesThemCurrent) {
   sim.initialize();
   ClumpStore clumps = sim.clumps();
   ElementStore elements = sim.elements();
+  // A bed of clumps keeps no records (Simulation::initialize); this copy does.
+  EXPECT_TRUE(elements.record.empty());
+  elements.record.resize(elements.size());
   for (std::size_t c = 0; c < clumps.size(); ++c) clumps.force[c] = clumps.torque[c] = Vec3(1e-9, -2e-9, 3e-9);
   const std::vector<Vec3> reference = elements.position;
   const std::vector<double> margin(clumps.size(), 1e-6);
@@ -182,7 +193,7 @@ TEST(ElementRecords, PlacementLeavesThemCurrent) {
     }
   }
   // The clumps moved and turned: the records are not those of the initial state.
-  EXPECT_NE(elements.record[1].wx, sim.elements().record[1].wx);
+  EXPECT_NE(elements.record[1].wx, sim.clumps().angular_velocity[sim.elements().owner[1]].x());
 }
 
 }  // namespace
