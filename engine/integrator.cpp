@@ -74,18 +74,18 @@ void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore
     const RotationMatrix r = RotationMatrix::of(clumps.orientation[c]);
     const Xyz centre = Xyz::of(clumps.position[c]);
     const ElementId first = clumps.first_element[c];
-    for (ElementId e = first; e < first + clumps.element_count[c]; ++e) {
+    const ElementId last = first + clumps.element_count[c];
+    for (ElementId e = first; e < last; ++e)
       (centre + r * Xyz::of(elements.body_offset[e])).store(elements.position[e]);
-      if (keeps_records(elements)) write_element_record(elements, e, elements.position[e], clumps, c);
-    }
+    if (keeps_records(elements))
+      for (ElementId e = first; e < last; ++e) write_element_record(elements, e, clumps, c);
   });
 }
 
 void fill_element_records(const Executor& exec, const ClumpStore& clumps, ElementStore& elements) {
   if (!keeps_records(elements)) return;
-  exec.for_each(elements.size(), 4096, [&](std::size_t e) {
-    write_element_record(elements, e, elements.position[e], clumps, elements.owner[e]);
-  });
+  exec.for_each(elements.size(), 4096,
+                [&](std::size_t e) { write_element_record(elements, e, clumps, elements.owner[e]); });
 }
 
 ListStaleness kick_drift_place(const Executor& exec, ClumpStore& clumps, ElementStore& elements, const Vec3& gravity,

@@ -130,9 +130,9 @@ inline void drift_clump(ClumpStore& clumps, std::size_t c, double dt) {
 /// Whether the store keeps element records (one per element).
 inline bool keeps_records(const ElementStore& elements) { return elements.record.size() == elements.position.size(); }
 
-/// Element e's record (ElementRecord) from its centre x and its clump c.
-inline void write_element_record(ElementStore& elements, std::size_t e, const Vec3& x, const ClumpStore& clumps,
-                                 std::size_t c) {
+/// Element e's record (ElementRecord) from its centre and its clump c.
+inline void write_element_record(ElementStore& elements, std::size_t e, const ClumpStore& clumps, std::size_t c) {
+  const Vec3& x = elements.position[e];
   const Vec3& v = clumps.velocity[c];
   const Vec3& w = clumps.angular_velocity[c];
   const Vec3 arm = x - clumps.position[c];
@@ -159,7 +159,7 @@ inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, cons
     moved = std::max(moved, (x - Xyz::of(reference[e])).squared_norm());
   }
   if (keeps_records(elements))
-    for (ElementId e = first; e < last; ++e) write_element_record(elements, e, position[e], clumps, c);
+    for (ElementId e = first; e < last; ++e) write_element_record(elements, e, clumps, c);
   return moved;
 }
 
@@ -169,7 +169,7 @@ inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, Elem
   const ElementId first = clumps.first_element[c];
   if (clumps.element_count[c] == 1 && elements.body_offset[first].isZero()) {
     elements.position[first] = clumps.position[c];
-    if (keeps_records(elements)) write_element_record(elements, first, elements.position[first], clumps, c);
+    if (keeps_records(elements)) write_element_record(elements, first, clumps, c);
     return (elements.position[first] - reference[first]).squaredNorm();
   }
   return place_clump_elements(clumps, c, RotationMatrix::of(clumps.orientation[c]), elements, reference);

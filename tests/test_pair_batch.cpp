@@ -12,9 +12,7 @@
 #include <gtest/gtest.h>
 
 #include <array>
-#include <bit>
 #include <cmath>
-#include <cstdint>
 #include <random>
 #include <vector>
 
@@ -188,8 +186,7 @@ TEST(ElementRecords, PlacementLeavesThemCurrent) {
       const std::array<double, 13> x{a.x, a.y, a.z, a.radius, a.vx, a.vy, a.vz, a.wx, a.wy, a.wz, a.ax, a.ay, a.az};
       const std::array<double, 13> y{b.x, b.y, b.z, b.radius, b.vx, b.vy, b.vz, b.wx, b.wy, b.wz, b.ax, b.ay, b.az};
       for (std::size_t k = 0; k < x.size(); ++k)
-        ASSERT_EQ(std::bit_cast<std::uint64_t>(x[k]), std::bit_cast<std::uint64_t>(y[k]))
-            << "element " << e << ", field " << k << ", " << threads << " thread(s)";
+        ASSERT_EQ(bits(x[k]), bits(y[k])) << "element " << e << ", field " << k << ", " << threads << " thread(s)";
     }
   }
   // The clumps moved and turned: the records are not those of the initial state.
