@@ -31,6 +31,9 @@ struct BodyView {
   /// arrays above otherwise.
   std::span<const ElementRecord> element_record = {};
 
+  /// Whether the view has a record for every element.
+  bool has_element_records() const { return element_record.size() == element_position.size(); }
+
   /// Velocity of the material point at world position p of the clump owning e,
   /// where arm = p - clump centre.
   Vec3 point_velocity(ElementId e, const Vec3& arm) const {

@@ -230,7 +230,7 @@ template <class Model>
 void pair_force_batched_range(std::size_t begin, std::size_t end, const BodyView& body,
                               const typename Model::Params& params, double dt, ContactStore& contacts,
                               const ClumpRanges& clumps, std::span<Vec3> clump_force, std::span<Vec3> clump_torque) {
-  if (!body.element_record.empty() && body.element_record.size() == body.element_position.size())
+  if (body.has_element_records())
     pair_force_batched_rows<Model, true>(begin, end, body, params, dt, contacts, clumps, clump_force, clump_torque);
   else
     pair_force_batched_rows<Model, false>(begin, end, body, params, dt, contacts, clumps, clump_force, clump_torque);
