@@ -19,7 +19,7 @@ struct ClumpStore {
   std::vector<Vec3> inertia;           // principal moments, kg m^2
   /// Their reciprocals, 1/(kg m^2): the rotation of a body with unequal moments
   /// multiplies by them instead of dividing by the moments several times a step
-  /// (the divider bounded kick_drift_place; docs/benchmarks.md, fourteenth round).
+  /// (the divider bounded kick_drift_place; docs/benchmark-history.md, fourteenth round).
   std::vector<Vec3> inverse_inertia;
   std::vector<Vec3> force;          // N, excluding gravity
   std::vector<Vec3> torque;         // about the centre of mass, N m

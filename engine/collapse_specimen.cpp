@@ -155,7 +155,7 @@ CollapseSpecimen build_collapse_specimen(const CollapseScenario& s, int threads)
     // it would dominate the run. A tenth of the mean element radius instead:
     // moving grains get margins for their speed anyway, and a thinner skin
     // leaves fewer apart pairs for the pair pass and the sums (C's settling
-    // and flow 11-13% faster than with a fifth, docs/benchmarks.md, twelfth
+    // and flow 11-13% faster than with a fifth, docs/benchmark-history.md, twelfth
     // round). The skin changes no result, only the run time.
     double radius_sum = 0.0;
     std::size_t count = 0;

@@ -3,7 +3,7 @@
 // or vector made of scalars in memory, one coefficient at a time, and the
 // packet loads that read it back wait on stores they cannot be forwarded from:
 // two such loads held 8.5% of the kick-drift pass's samples each, and one 28%
-// of the closing half kick's (docs/benchmarks.md, sixteenth round). Nine or
+// of the closing half kick's (docs/benchmark-history.md, sixteenth round). Nine or
 // three named doubles stay in registers. The arithmetic, and its order, is
 // exactly Eigen's (Quaternion::toRotationMatrix, and the products of a 3x3
 // matrix and of its transpose with a vector, in builds with two-double packets,

@@ -193,7 +193,7 @@ void Simulation::initialize() {
   // Element records pay where most clumps are single spheres: each costs an
   // element's placement two cache lines written, and saves its pairs' gathers
   // from six arrays. With ten spheres to a clump, the clumps' pairs are too
-  // few to repay it (docs/benchmarks.md, twenty-second round).
+  // few to repay it (docs/benchmark-history.md, twenty-second round).
   if (2 * clumps_.size() >= elements_.size()) elements_.record.resize(elements_.size());
   elements_.shrink_to_fit();
   clumps_.shrink_to_fit();
@@ -250,7 +250,7 @@ constexpr double kMarginSteps = 50.0;
 // search keeps a few far-reaching clumps out of its cells
 // (kernels/clump_search.cpp): a grain bouncing or spinning above a settled
 // column no longer forces a rebuild of everything every 20-30 steps
-// (docs/benchmarks.md, twelfth round). Two for lone spheres, whose search over
+// (docs/benchmark-history.md, twelfth round). Two for lone spheres, whose search over
 // element cells sizes every cell for the furthest reach. More steps than 50
 // give every moving clump more candidate pairs and cost far more.
 constexpr double kMaxMarginSkins = 16.0;
@@ -401,7 +401,7 @@ void Simulation::step(std::size_t count) {
   require(initialized_, "step: call initialize() first");
   const double dt = params_.time_step;
   const Vec3 gravity = params_.gravity;
-  // Four clock reads a step (five with a rebuild), about 30 ns each (docs/benchmarks.md, ninth round),
+  // Four clock reads a step (five with a rebuild), about 30 ns each (docs/benchmark-history.md, ninth round),
   // against about 1 ms for a step of case C.
   using Clock = std::chrono::steady_clock;
   Clock::time_point last = Clock::now();

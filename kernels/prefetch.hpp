@@ -9,7 +9,7 @@
 namespace regolith {
 
 /// Pairs ahead: 4, 8 and 16 were measured alike in the spheres' pair pass
-/// (docs/benchmarks.md, nineteenth round).
+/// (docs/benchmark-history.md, nineteenth round).
 inline constexpr std::size_t kPrefetchAhead = 8;
 
 /// The cache line holding x, for reading, into every cache level.
