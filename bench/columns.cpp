@@ -32,9 +32,10 @@ double column_width(const Block& b) {
   return std::sqrt(solid / (kPacking * kDepth * kAspect));
 }
 
-Simulation column_sim(int threads, double width, double depth) {
+Simulation column_sim(int threads, double width, double depth, double skin = 0.0) {
   SimulationParams p;  // Table 3 in SI, dt 1e-6 s, gravity 9.81
   p.threads = threads;
+  p.skin = skin;
   // The engine's refusal of overlaps above 1% of the smaller radius guards
   // placements made by hand. A column this engine settled under gravity holds
   // deeper static overlaps at the foot of its force chains with Table 3's soft
@@ -131,7 +132,7 @@ Column make_column(const ColumnSpec& spec, const std::filesystem::path& cache) {
   Column col;
   col.width = column_width(b);
   col.depth = kDepth * static_cast<double>(tiles);
-  col.sim = std::make_unique<Simulation>(column_sim(spec.threads, col.width, col.depth));
+  col.sim = std::make_unique<Simulation>(column_sim(spec.threads, col.width, col.depth, spec.skin));
   for (const auto& t : b.templates) col.sim->add_template(t);
   // The grains of all tiles in space-filling-curve order, as a program that
   // embeds the engine should add them (engine/spatial_order.hpp): a grain's

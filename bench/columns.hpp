@@ -26,6 +26,9 @@ struct ColumnSpec {
   std::size_t elements = 30000;  // 3,000, 30,000 or 300,000
   Phase phase = Phase::settled;
   int threads = 1;
+  /// Verlet skin, m; 0 leaves the engine's default (SimulationParams::skin).
+  /// A performance setting only: the results are the same bits for any skin.
+  double skin = 0.0;
 };
 
 struct Column {

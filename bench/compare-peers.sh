@@ -11,7 +11,8 @@
 # Environment: BUILD_DIR (default build/release, built with the release preset;
 # any other directory is built as it is configured), THREADS (default "1 2"),
 # PHASES (default "settled flowing"), B2 (default 1: also time the clump column),
-# PEERS (default "liggghts lammps").
+# PEERS (default "liggghts lammps"), SKIN (metres; default: regolith's own skin
+# for the bed, 0.2 x the smallest radius; every engine runs with the same skin).
 #
 # First it checks that the engines agree on the physics: the restitution of a
 # head-on collision of two equal spheres, and the mean contact count of each
@@ -28,6 +29,8 @@ threads_list="${THREADS:-1 2}"
 phases="${PHASES:-settled flowing}"
 with_b2="${B2:-1}"
 peer_list="${PEERS:-liggghts lammps}"
+skin_args=()
+[ -n "${SKIN:-}" ] && skin_args=(--skin "$SKIN")
 has_peer() { [[ " $peer_list " == *" $1 "* ]]; }
 
 sudo_cmd=()
@@ -325,7 +328,7 @@ if has_peer lammps; then
 fi
 
 echo "== specimens: B1 ${elements} spheres (settled once, cached in bench-cache/)"
-spec="$("$peers" specimen --kind spheres --elements "$elements" --liggghts "$work/B1.data")"
+spec="$("$peers" specimen --kind spheres --elements "$elements" "${skin_args[@]}" --liggghts "$work/B1.data")"
 echo "$spec"
 width="$(field "$spec" width)"
 skin="$(field "$spec" skin)"
@@ -337,7 +340,7 @@ for phase in $phases; do
 done
 if [ "$with_b2" = 1 ]; then
   echo "== specimens: B2 ${elements} elements in ten-sphere clumps"
-  spec2="$("$peers" specimen --kind clumps10 --elements "$elements" --lammps "$work/B2.data" --rigid "$work/B2.rigid" \
+  spec2="$("$peers" specimen --kind clumps10 --elements "$elements" "${skin_args[@]}" --lammps "$work/B2.data" --rigid "$work/B2.rigid" \
     --multisphere "$work/B2-multisphere")"
   echo "$spec2"
   if has_peer liggghts; then
@@ -375,14 +378,16 @@ echo "== timing: ${steps} steps, ${repeats} repeats, threads/ranks: ${threads_li
 for rep in $(seq "$repeats"); do
   for threads in $threads_list; do
     for phase in $phases; do
-      "$peers" run --kind spheres --elements "$elements" --phase "$phase" --steps "$steps" --threads "$threads" |
+      "$peers" run --kind spheres --elements "$elements" --phase "$phase" --steps "$steps" --threads "$threads" \
+        "${skin_args[@]}" |
         tee -a "$results"
       if has_peer liggghts; then peer_run liggghts "$work/in.B1-$phase" "$threads" spheres "$phase" | tee -a "$results"; fi
       if has_peer lammps; then peer_run lammps "$work/in.lammps-B1-$phase" "$threads" spheres "$phase" | tee -a "$results"; fi
     done
     if [ "$with_b2" = 1 ]; then
       for phase in $phases; do
-        "$peers" run --kind clumps10 --elements "$elements" --phase "$phase" --steps "$steps" --threads "$threads" |
+        "$peers" run --kind clumps10 --elements "$elements" --phase "$phase" --steps "$steps" --threads "$threads" \
+          "${skin_args[@]}" |
           tee -a "$results"
         if has_peer liggghts; then peer_run liggghts "$work/in.B2-$phase" "$threads" clumps10 "$phase" | tee -a "$results"; fi
         if has_peer lammps; then

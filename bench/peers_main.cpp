@@ -5,6 +5,7 @@
 //   regolith_peers specimen --kind spheres --elements 30000 [--liggghts FILE] [--lammps FILE [--rigid FILE]]
 //                           [--multisphere DIR]
 //   regolith_peers run --kind spheres --elements 30000 --phase settled --steps 10000 --threads 1
+//   (specimen and run also take --skin METRES; 0, the default, is the engine's own skin)
 //   regolith_peers restitution [--speed 0.01]
 #include "bench/columns.hpp"
 #include "bench/liggghts_multisphere.hpp"
@@ -43,6 +44,8 @@ ColumnSpec spec_of(const Options& o) {
   s.elements = std::stoul(get(o, "elements", "30000"));
   s.phase = parse_phase(get(o, "phase", "settled"));
   s.threads = std::stoi(get(o, "threads", "1"));
+  s.skin = std::stod(get(o, "skin", "0"));
+  if (!(s.skin >= 0.0)) throw std::invalid_argument("--skin must be >= 0 m (0: the engine's default)");
   return s;
 }
 
@@ -107,12 +110,13 @@ int run(const Options& o) {
   std::printf(
       "{\"engine\": \"regolith\", \"kind\": \"%s\", \"phase\": \"%s\", \"elements\": %zu, \"threads\": %d, "
       "\"steps\": %zu, \"wall_s\": %.6g, \"element_steps_per_s\": %.6g, \"contacts_per_element\": %.4f, "
-      "\"candidate_pairs\": %zu, \"rebuilds\": %llu, \"kinetic_energy\": %.6g, \"state_hash\": \"%016llx\", "
+      "\"candidate_pairs\": %zu, \"skin\": %.6g, \"rebuilds\": %llu, \"kinetic_energy\": %.6g, \"state_hash\": "
+      "\"%016llx\", "
       "\"memory_bytes\": {\"elements\": %zu, \"clumps\": %zu, \"walls\": %zu, \"contacts\": %zu, "
       "\"spare_contacts\": %zu, \"grid\": %zu, \"total\": %zu}, \"step_time_s\": {\"integrate\": %.6g, "
       "\"rebuild\": %.6g, \"pairs\": %.6g, \"finish\": %.6g}}\n",
       get(o, "kind", "spheres").c_str(), get(o, "phase", "settled").c_str(), sim.elements().size(), s.threads, steps,
-      wall, element_steps / wall, contacts_per_element(sim), sim.contacts().size(),
+      wall, element_steps / wall, contacts_per_element(sim), sim.contacts().size(), sim.skin(),
       static_cast<unsigned long long>(sim.rebuilds() - rebuilds0), sim.kinetic_energy(),
       static_cast<unsigned long long>(state_hash(sim)), memory.elements, memory.clumps, memory.walls, memory.contacts,
       memory.spare_contacts, memory.grid, memory.total(), parts.integrate, parts.rebuild, parts.pairs, parts.finish);
