@@ -30,8 +30,10 @@ add_test(NAME bench_peers_liggghts_templates
          COMMAND sh -c "$<TARGET_FILE:regolith_peers> specimen --kind clumps10 --elements 3000 --lammps B2m.data \
                         --rigid B2m.rigid --multisphere B2-multisphere && python3 \
                         ${CMAKE_CURRENT_SOURCE_DIR}/check_liggghts_templates.py B2m.data B2m.rigid B2-multisphere")
+# --skin reaches the engine, changes the candidate pairs and no bit (compare-peers.sh's SKIN).
+add_test(NAME bench_peers_skin COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_skin.py $<TARGET_FILE:regolith_peers>)
 set_tests_properties(bench_smoke bench_peers_smoke bench_peers_restitution bench_peers_lammps_files
-                     bench_peers_liggghts_templates
+                     bench_peers_liggghts_templates bench_peers_skin
                      PROPERTIES LABELS bench ENVIRONMENT REGOLITH_BENCH_QUICK=1 TIMEOUT 600
                                 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(bench_peers_smoke PROPERTIES DEPENDS bench_smoke)
