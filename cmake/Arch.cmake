@@ -2,7 +2,7 @@
 # same on every build, so no fused multiply-add is ever emitted
 # (-ffp-contract=off; GCC would otherwise fuse a*b+c wherever the target has
 # FMA, as on aarch64 or with -march=native). AVX2 without FMA keeps the same
-# bits as plain x86-64 and is about 4% faster on the peer cases (docs/benchmarks.md).
+# bits as plain x86-64 and is about 4% faster on the peer cases (docs/benchmark-history.md, eighth round).
 # REGOLITH_AVX2: AUTO (on when the build machine has AVX2: a source build runs
 # where it is built), ON, or OFF (binaries for any x86-64).
 # Eigen aligns fixed-size objects (Quaterniond, Vector4d) to the widest vector
