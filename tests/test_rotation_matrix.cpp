@@ -39,6 +39,12 @@ TEST(RotationMatrix, IsEigensRotationMatrixBitForBit) {
 }
 
 TEST(RotationMatrix, ProductsAreEigensBitForBit) {
+#ifdef EIGEN_VECTORIZE_FMA
+  // A -DREGOLITH_NATIVE=ON build on a machine with FMA: Eigen's own products
+  // fuse multiply-adds there, and the scalar products keep the bits of a
+  // default build's Eigen instead (the peer cases' state hashes check that).
+  GTEST_SKIP() << "Eigen fuses multiply-adds in this build; its products are not the reference here";
+#endif
   RandomInputs in;
   int rotated = 0, transposed = 0, placed = 0, kicked = 0;
   for (int k = 0; k < kSamples; ++k) {
