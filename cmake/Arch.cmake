@@ -21,7 +21,7 @@ set_property(CACHE REGOLITH_AVX2 PROPERTY STRINGS AUTO ON OFF)
 # (-march=native: AVX-512 where it has it), contraction still off. The binary
 # then runs only on machines like the build machine. The engine's own
 # arithmetic keeps its bits: B1's and B2's state hashes are a default build's,
-# 5-13% faster on the development machine (docs/benchmark-history.md,
+# and its step 2-10% faster on the development machine (docs/benchmark-history.md,
 # twenty-fourth round). Eigen's own products may use FMA there, so code that
 # calls them (not the step) may differ in the last bits.
 option(REGOLITH_NATIVE "Compile for the build machine's instruction set (contraction still off)" OFF)
