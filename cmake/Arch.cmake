@@ -17,19 +17,7 @@ add_compile_definitions(${REGOLITH_EIGEN_ABI})
 
 set(REGOLITH_AVX2 AUTO CACHE STRING "Compile for AVX2 without FMA: AUTO, ON or OFF")
 set_property(CACHE REGOLITH_AVX2 PROPERTY STRINGS AUTO ON OFF)
-# REGOLITH_NATIVE=ON compiles for the build machine's whole instruction set
-# (-march=native: AVX-512 where it has it), contraction still off. The binary
-# then runs only on machines like the build machine. The engine's own
-# arithmetic keeps its bits: B1's and B2's state hashes are a default build's,
-# and its step 2-10% faster on the development machine (docs/benchmark-history.md,
-# twenty-fourth round). Eigen's own products may use FMA there, so code that
-# calls them (not the step) may differ in the last bits.
-option(REGOLITH_NATIVE "Compile for the build machine's instruction set (contraction still off)" OFF)
-if(REGOLITH_NATIVE)
-  add_compile_options(-march=native)
-endif()
 add_compile_options(-ffp-contract=off)
-message(STATUS "regolith: built for this machine (-march=native) ${REGOLITH_NATIVE}")
 # The batched pair pass (kernels/pair_force_batch.hpp) is vectorised only if
 # GCC may run square roots unguarded (-fno-math-errno: no errno; a negative
 # argument gives NaN either way) and compute both sides of a select
@@ -49,9 +37,20 @@ if(REGOLITH_AVX2 STREQUAL "AUTO")
 elseif(REGOLITH_AVX2)
   set(regolith_avx2 ON)
 endif()
+# REGOLITH_NATIVE=ON compiles for the build machine's whole instruction set
+# (-march=native: AVX-512 where it has it, which covers AVX2), contraction
+# still off. The binary then runs only on machines like the build machine.
+# B1's and B2's state hashes are a default build's, and the step is 2-10%
+# faster on the development machine (docs/benchmark-history.md, twenty-fourth
+# round). Eigen's own vectorised products (3x3 matrix times vector) may fuse
+# multiply-adds there, so code that calls them may differ in the last bits;
+# the step's rotations are written in scalars.
+option(REGOLITH_NATIVE "Compile for the build machine's instruction set (contraction still off)" OFF)
 if(REGOLITH_NATIVE)
-  set(regolith_avx2 OFF)  # -march=native covers it
+  add_compile_options(-march=native)
+  set(regolith_avx2 OFF)
 endif()
+message(STATUS "regolith: built for this machine (-march=native) ${REGOLITH_NATIVE}")
 if(regolith_avx2)
   add_compile_options(-mavx2 -mno-fma)
 endif()
