@@ -175,37 +175,66 @@ template <class Model, bool kRecords>
       c_end = rows_end(c);
     }
   };
+  // An apart pair's zeros are written once, when it parts.
+  const auto release_if_live = [&](std::size_t p) {
+    if (live[p] == 0) return;
+    live[p] = 0;
+    spring[p].setZero();
+    force_on_first[p].setZero();
+    torque_on_second[p].setZero();
+  };
+  // Lane n's inputs: pair p of elements i and j, whose reach is r.
+  const auto fill_lane = [&](std::size_t n, std::size_t p, ElementId i, ElementId j, const PairReach& r) {
+    b.pair[n] = static_cast<ContactId>(p);
+    b.dx[n] = r.d.x(), b.dy[n] = r.d.y(), b.dz[n] = r.d.z(), b.dist2[n] = r.dist2;
+    b.ri[n] = r.ri, b.rj[n] = r.rj;
+    gather_lane_motion<kRecords>(b, n, view, i, j, r.xi);
+    const Vec3& s = spring[p];
+    b.sx[n] = s.x(), b.sy[n] = s.y(), b.sz[n] = s.z();
+  };
   std::size_t p = row_start[clumps.first_element[begin]];
   while (p < pairs_end) {
     // Up to kBatchPairs touching pairs, in list order.
     std::size_t n = 0;
-    for (; p < pairs_end && n < kBatchPairs; ++p) {
-      const ElementId i = first[p];
-      const ElementId j = second[p];
-      if constexpr (kRecords)
+    if constexpr (kRecords) {
+      // Beds of spheres: about one candidate in three is apart, and a branch on
+      // touching would be missed about that often; once the records leave the
+      // cache, each miss also holds back the gathers of the pairs after it. So
+      // the scan has no branch on touching: it notes every pair in lane n and
+      // counts the lane only if the pair touches. The counted lanes are then
+      // filled from the records the scan brought in, their reach computed
+      // again (the same operations on the same values). On B1 at 30,000 spheres
+      // this makes the pair pass about a fifth faster; at 3,000, in the cache,
+      // about 4% slower (benchmark-history.md, twenty-fifth round).
+      for (; p < pairs_end && n < kBatchPairs; ++p) {
         prefetch_record_ahead(view.element_record, second, p);
-      else
-        prefetch_second_ahead(view, second, p);
-      const auto [xi, d, ri, rj, touch, dist2] =
-          kRecords ? pair_reach(view.element_record[i], view.element_record[j], image_shift[p], period)
-                   : pair_reach(view, i, j, image_shift[p], period);
-      if (dist2 >= touch * touch) {
-        // Apart: its zeros written once, when it parts.
-        if (live[p]) {
-          live[p] = 0;
-          spring[p].setZero();
-          force_on_first[p].setZero();
-          torque_on_second[p].setZero();
-        }
-        continue;
+        const PairReach r =
+            pair_reach(view.element_record[first[p]], view.element_record[second[p]], image_shift[p], period);
+        const bool touching = r.dist2 < r.touch * r.touch;
+        b.pair[n] = static_cast<ContactId>(p);
+        // Bitwise, so that the compiler tests the rare parting, not touching.
+        if ((static_cast<unsigned>(!touching) & live[p]) != 0) [[unlikely]]
+          release_if_live(p);
+        n += touching ? 1 : 0;
       }
-      const Vec3& s = spring[p];
-      b.pair[n] = static_cast<ContactId>(p);
-      b.dx[n] = d.x(), b.dy[n] = d.y(), b.dz[n] = d.z(), b.dist2[n] = dist2;
-      b.ri[n] = ri, b.rj[n] = rj;
-      gather_lane_motion<kRecords>(b, n, view, i, j, xi);
-      b.sx[n] = s.x(), b.sy[n] = s.y(), b.sz[n] = s.z();
-      ++n;
+      for (std::size_t k = 0; k < n; ++k) {
+        const ContactId q = b.pair[k];
+        const ElementId i = first[q], j = second[q];
+        fill_lane(k, q, i, j, pair_reach(view.element_record[i], view.element_record[j], image_shift[q], period));
+      }
+    } else {
+      // Beds of clumps: most candidates are apart, the branch predicts well,
+      // and the scan above would cost more than it saves.
+      for (; p < pairs_end && n < kBatchPairs; ++p) {
+        const ElementId i = first[p], j = second[p];
+        prefetch_second_ahead(view, second, p);
+        const PairReach r = pair_reach(view, i, j, image_shift[p], period);
+        if (r.dist2 >= r.touch * r.touch) {
+          release_if_live(p);
+          continue;
+        }
+        fill_lane(n++, p, i, j, r);
+      }
     }
     evaluate_batch<Model>(b, n, params, dt);
     for (std::size_t k = 0; k < n; ++k) {
