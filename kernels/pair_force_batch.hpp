@@ -1,13 +1,13 @@
 // The pair pass in batches, for contact laws that can be run lane by lane. A
 // scalar loop walks a range of clumps' rows, tests each pair for touch and
-// gathers what a touching pair needs into a small structure of arrays (the
-// batch, on the stack); one loop then evaluates the whole batch, which the
-// compiler runs several pairs at a time in vector registers, so the pairs'
-// chains of square roots and divisions overlap; a last loop writes each
-// pair's slots and history and adds its force and torque to its clump's row
-// sums in list order. Each lane does the same IEEE operations as the
-// pair-by-pair pass (kernels/pair_force_pass.hpp), so the results have the
-// same bits, for any thread count.
+// notes the touching ones, and what they need is gathered into a small
+// structure of arrays (the batch, on the stack); one loop then evaluates the
+// whole batch, which the compiler runs several pairs at a time in vector
+// registers, so the pairs' chains of square roots and divisions overlap; a
+// last loop writes each pair's slots and history and adds its force and torque
+// to its clump's row sums in list order. Each lane does the same IEEE
+// operations as the pair-by-pair pass (kernels/pair_force_pass.hpp), so the
+// results have the same bits, for any thread count.
 #pragma once
 
 #include "engine/contact_store.hpp"
@@ -203,9 +203,9 @@ template <class Model, bool kRecords>
       // the scan has no branch on touching: it notes every pair in lane n and
       // counts the lane only if the pair touches. The counted lanes are then
       // filled from the records the scan brought in, their reach computed
-      // again (the same operations on the same values). On B1 at 30,000 spheres
-      // this makes the pair pass about a fifth faster; at 3,000, in the cache,
-      // about 4% slower (benchmark-history.md, twenty-fifth round).
+      // again (the same operations on the same values). On B1 at 30,000
+      // spheres this makes the pair pass 12-23% faster; at 3,000, in the
+      // cache, 2-4% slower (benchmark-history.md, twenty-fifth round).
       for (; p < pairs_end && n < kBatchPairs; ++p) {
         prefetch_record_ahead(view.element_record, second, p);
         const PairReach r =
@@ -223,8 +223,9 @@ template <class Model, bool kRecords>
         fill_lane(k, q, i, j, pair_reach(view.element_record[i], view.element_record[j], image_shift[q], period));
       }
     } else {
-      // Beds of clumps: most candidates are apart, the branch predicts well,
-      // and the scan above would cost more than it saves.
+      // Beds of clumps: four candidates in five are apart, and the branch
+      // predicts well enough. The scan above makes B2's pair pass 13% faster
+      // at one thread, no faster at two, and 12-15% slower at 3,000 elements.
       for (; p < pairs_end && n < kBatchPairs; ++p) {
         const ElementId i = first[p], j = second[p];
         prefetch_second_ahead(view, second, p);
