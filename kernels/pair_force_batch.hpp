@@ -204,7 +204,7 @@ template <class Model, bool kRecords>
       // counts the lane only if the pair touches. The counted lanes are then
       // filled from the records the scan brought in, their reach computed
       // again (the same operations on the same values). On B1 at 30,000
-      // spheres this makes the pair pass 12-23% faster; at 3,000, in the
+      // spheres this makes the pair pass 18-23% faster; at 3,000, in the
       // cache, 2-4% slower (benchmark-history.md, twenty-fifth round).
       for (; p < pairs_end && n < kBatchPairs; ++p) {
         prefetch_record_ahead(view.element_record, second, p);
@@ -224,8 +224,9 @@ template <class Model, bool kRecords>
       }
     } else {
       // Beds of clumps: four candidates in five are apart, and the branch
-      // predicts well enough. The scan above makes B2's pair pass 13% faster
-      // at one thread, no faster at two, and 12-15% slower at 3,000 elements.
+      // predicts well enough. The scan above makes B2's pair pass 11-18%
+      // faster at one thread, no faster at two, and 12-30% slower at 3,000
+      // elements.
       for (; p < pairs_end && n < kBatchPairs; ++p) {
         const ElementId i = first[p], j = second[p];
         prefetch_second_ahead(view, second, p);
