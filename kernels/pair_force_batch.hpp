@@ -205,7 +205,7 @@ template <class Model, bool kRecords>
       // filled from the records the scan brought in, their reach computed
       // again (the same operations on the same values). On B1 at 30,000
       // spheres this makes the pair pass 18-23% faster; at 3,000, in the
-      // cache, 2-4% slower (benchmark-history.md, twenty-fifth round).
+      // cache, 3-5% slower (benchmark-history.md, twenty-fifth round).
       for (; p < pairs_end && n < kBatchPairs; ++p) {
         prefetch_record_ahead(view.element_record, second, p);
         const PairReach r =
