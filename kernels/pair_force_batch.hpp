@@ -175,9 +175,8 @@ template <class Model, bool kRecords>
       c_end = rows_end(c);
     }
   };
-  // An apart pair's zeros are written once, when it parts.
-  const auto release_if_live = [&](std::size_t p) {
-    if (live[p] == 0) return;
+  // A parting pair's zeros: written once, when it parts (live[p] set).
+  const auto release = [&](std::size_t p) {
     live[p] = 0;
     spring[p].setZero();
     force_on_first[p].setZero();
@@ -214,7 +213,7 @@ template <class Model, bool kRecords>
         b.pair[n] = static_cast<ContactId>(p);
         // Bitwise, so that the compiler tests the rare parting, not touching.
         if ((static_cast<unsigned>(!touching) & live[p]) != 0) [[unlikely]]
-          release_if_live(p);
+          release(p);
         n += touching ? 1 : 0;
       }
       for (std::size_t k = 0; k < n; ++k) {
@@ -232,7 +231,7 @@ template <class Model, bool kRecords>
         prefetch_second_ahead(view, second, p);
         const PairReach r = pair_reach(view, i, j, image_shift[p], period);
         if (r.dist2 >= r.touch * r.touch) {
-          release_if_live(p);
+          if (live[p]) release(p);
           continue;
         }
         fill_lane(n++, p, i, j, r);
