@@ -3,15 +3,17 @@
 # (bench/columns.hpp, docs/benchmarks.md), on the same specimens, in one run,
 # alternating engines: LIGGGHTS 3.8 (Debian's `liggghts`: nve/sphere on B1,
 # fix multisphere on a B2 column of its own, see below) and LAMMPS (Debian's
-# `lammps`: pair granular on B1, fix rigid/small on B2's clumps).
-# Peers missing here are installed from Debian.
+# `lammps`: pair granular on B1, fix rigid/small on B2's clumps) and, if asked
+# for, Yade 2023.02a (Debian's `yade`: B1 only, bench/yade_column.py, OpenMP
+# threads). Peers missing here are installed from Debian.
 #
 #   bench/compare-peers.sh [ELEMENTS (default 30000)] [STEPS (default 10000)] [REPEATS (default 3)]
 #
 # Environment: BUILD_DIR (default build/release, built with the release preset;
 # any other directory is built as it is configured), THREADS (default "1 2"),
 # PHASES (default "settled flowing"), B2 (default 1: also time the clump column),
-# PEERS (default "liggghts lammps"), SKIN (metres; default: regolith's own skin
+# PEERS (default "liggghts lammps"; add yade for Yade, about 20 minutes more
+# at 30,000 spheres), YADE_STEPS (default STEPS: Yade's steps per run), SKIN (metres; default: regolith's own skin
 # for the bed, 0.2 x the smallest radius; every engine runs with the same skin).
 #
 # First it checks that the engines agree on the physics: the restitution of a
@@ -41,6 +43,10 @@ fi
 if has_peer lammps && ! command -v lmp >/dev/null; then
   DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq lammps
 fi
+if has_peer yade && ! command -v yade >/dev/null; then
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq yade
+fi
+yade_steps="${YADE_STEPS:-$steps}"
 if [ "$build" = build/release ]; then
   cmake --preset release >/dev/null
   cmake --build --preset release --target regolith_peers >/dev/null
@@ -311,6 +317,14 @@ print(json.dumps({"engine": sys.argv[1], "kind": sys.argv[3], "phase": sys.argv[
 EOF
 }
 
+# Yade's run (bench/yade_column.py) prints its JSON line last, after Yade's banner.
+yade_run() {  # threads script-arguments...
+  local out threads="$1"
+  shift
+  out="$(yade -n -j "$threads" -x bench/yade_column.py "$@" 2>&1)" || true
+  grep '^{"engine": "yade"' <<<"$out" | tail -1 | grep . || { echo "yade failed:" >&2; tail -20 <<<"$out" >&2; exit 1; }
+}
+
 field() { python3 -c "import json,sys; print(json.loads(sys.argv[1])[sys.argv[2]])" "$1" "$2"; }
 
 # --- physics agreement first --------------------------------------------------
@@ -326,6 +340,7 @@ if has_peer lammps; then
   e="$(lmp -in "$work/in.restitution-lammps" -log none -nocite 2>&1 | sed -n 's/^LAMMPS_RESTITUTION //p')"
   echo "{\"engine\": \"lammps\", \"restitution\": ${e:-null}}" | tee -a "$results"
 fi
+if has_peer yade; then yade_run 1 restitution | tee -a "$results"; fi
 
 echo "== specimens: B1 ${elements} spheres (settled once, cached in bench-cache/)"
 spec="$("$peers" specimen --kind spheres --elements "$elements" "${skin_args[@]}" --liggghts "$work/B1.data")"
@@ -383,6 +398,9 @@ for rep in $(seq "$repeats"); do
         tee -a "$results"
       if has_peer liggghts; then peer_run liggghts "$work/in.B1-$phase" "$threads" spheres "$phase" | tee -a "$results"; fi
       if has_peer lammps; then peer_run lammps "$work/in.lammps-B1-$phase" "$threads" spheres "$phase" | tee -a "$results"; fi
+      if has_peer yade; then
+        yade_run "$threads" "$work/B1.data" "$width" "$skin" "$yade_steps" "$phase" | tee -a "$results"
+      fi
     done
     if [ "$with_b2" = 1 ]; then
       for phase in $phases; do

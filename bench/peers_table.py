@@ -2,12 +2,12 @@
 """The table of bench/compare-peers.sh from its JSON-lines results file:
 median element-steps/s of each engine per case and thread count, the spread
 (min-max) of the repeats, contacts per element, and the ratio regolith / each
-peer (LIGGGHTS, LAMMPS) that ran the case."""
+peer (LIGGGHTS, LAMMPS, Yade) that ran the case."""
 import json
 import statistics
 import sys
 
-PEERS = [("liggghts", "LIGGGHTS"), ("lammps", "LAMMPS")]
+PEERS = [("liggghts", "LIGGGHTS"), ("lammps", "LAMMPS"), ("yade", "Yade")]
 
 rows = [json.loads(line) for line in open(sys.argv[1]) if line.strip()]
 rest = {r["engine"]: r for r in rows if "restitution" in r}
