@@ -13,8 +13,9 @@
 # any other directory is built as it is configured), THREADS (default "1 2"),
 # PHASES (default "settled flowing"), B2 (default 1: also time the clump column),
 # PEERS (default "liggghts lammps"; add yade for Yade, about 20 minutes more
-# at 30,000 spheres), YADE_STEPS (default STEPS: Yade's steps per run), SKIN (metres; default: regolith's own skin
-# for the bed, 0.2 x the smallest radius; every engine runs with the same skin).
+# per repeat at 30,000 spheres), YADE_STEPS (default STEPS: Yade's steps per
+# run), SKIN (metres; default: regolith's own skin for the bed, 0.2 x the
+# smallest radius; every engine runs with the same skin).
 #
 # First it checks that the engines agree on the physics: the restitution of a
 # head-on collision of two equal spheres, and the mean contact count of each
