@@ -1,5 +1,7 @@
 // Structure-of-arrays store of clumps (rigid bodies). A single sphere is a
-// one-element clump and goes through exactly the same code path.
+// one-element clump and goes through the same code path, except that a sphere
+// centred on its clump's centre keeps the orientation it was given
+// (centred_sphere in engine/integrator.hpp): nothing depends on it.
 #pragma once
 
 #include "engine/memory_use.hpp"
@@ -12,7 +14,7 @@ namespace regolith {
 
 struct ClumpStore {
   std::vector<Vec3> position;          // centre of mass, world frame, m
-  std::vector<Quat> orientation;       // body (principal) frame to world
+  std::vector<Quat> orientation;       // body (principal) frame to world; as set, for a centred sphere
   std::vector<Vec3> velocity;          // m/s
   std::vector<Vec3> angular_velocity;  // world frame, rad/s
   std::vector<double> mass;            // kg

@@ -6,10 +6,6 @@
 
 namespace regolith {
 
-void half_kick(const Executor& exec, ClumpStore& clumps, const Vec3& gravity, double h) {
-  exec.for_each(clumps.size(), 1024, [&](std::size_t c) { half_kick_clump(clumps, c, gravity, h); });
-}
-
 namespace {
 
 /// Clumps whose torque-free rotations kick_drift_place solves side by side.
@@ -63,10 +59,6 @@ void rotate_free(Quat& orientation, Vec3& body_l, const Vec3& inverse_inertia, d
   std::array<Vec3, kRotationLanes> l{body_l};
   rotate_free_lanes(1, {&orientation}, l, {inverse_inertia}, dt);
   body_l = l[0];
-}
-
-void drift(const Executor& exec, ClumpStore& clumps, double dt) {
-  exec.for_each(clumps.size(), 1024, [&](std::size_t c) { drift_clump(clumps, c, dt); });
 }
 
 void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore& elements) {

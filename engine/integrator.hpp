@@ -130,6 +130,16 @@ inline void drift_clump(ClumpStore& clumps, std::size_t c, double dt) {
 /// Whether the store keeps element records (one per element).
 inline bool keeps_records(const ElementStore& elements) { return elements.record.size() == elements.position.size(); }
 
+/// Whether clump c is a single sphere centred on its centre of mass: nothing
+/// about it depends on its orientation (its element sits at its centre, its
+/// moments are equal, and a sphere's contacts see only its centre, radius,
+/// velocity and angular velocity), so the step leaves that orientation as it
+/// was set. Its update was 5 of B1's 100-110 ns per element-step
+/// (docs/benchmark-history.md, twenty-seventh round).
+inline bool centred_sphere(const ClumpStore& clumps, std::size_t c, const ElementStore& elements) {
+  return clumps.element_count[c] == 1 && elements.body_offset[clumps.first_element[c]].isZero();
+}
+
 /// Element e's record (ElementRecord) from its centre and its clump c.
 inline void write_element_record(ElementStore& elements, std::size_t e, const ClumpStore& clumps, std::size_t c) {
   const Vec3& x = elements.position[e];
@@ -163,11 +173,11 @@ inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, cons
   return moved;
 }
 
-/// The same, computing R(q) unless the clump is a sphere centred on its clump.
+/// The same, computing R(q) unless the clump is a centred sphere.
 inline double place_clump_elements(const ClumpStore& clumps, std::size_t c, ElementStore& elements,
                                    std::span<const Vec3> reference) {
   const ElementId first = clumps.first_element[c];
-  if (clumps.element_count[c] == 1 && elements.body_offset[first].isZero()) {
+  if (centred_sphere(clumps, c, elements)) {
     elements.position[first] = clumps.position[c];
     if (keeps_records(elements)) write_element_record(elements, first, clumps, c);
     return (elements.position[first] - reference[first]).squaredNorm();
@@ -194,7 +204,10 @@ inline double kick_drift_place_clump(ClumpStore& clumps, std::size_t c, ElementS
                                      double h, double dt, std::span<const Vec3> reference) {
   if (clumps.fixed[c] || isotropic(clumps.inertia[c])) {
     half_kick_clump(clumps, c, gravity, h);
-    drift_clump(clumps, c, dt);
+    if (!centred_sphere(clumps, c, elements))
+      drift_clump(clumps, c, dt);
+    else if (!clumps.fixed[c])
+      clumps.position[c] += clumps.velocity[c] * dt;
     return place_clump_elements(clumps, c, elements, reference);
   }
   Xyz omega{};
@@ -202,12 +215,6 @@ inline double kick_drift_place_clump(ClumpStore& clumps, std::size_t c, ElementS
   const RotationMatrix r1 = drift_rotation(clumps, c, r0, omega, dt);
   return place_clump_elements(clumps, c, r1, elements, reference);
 }
-
-/// v += (F/m + g) h, L += T h, for every clump that is not fixed.
-void half_kick(const Executor& exec, ClumpStore& clumps, const Vec3& gravity, double h);
-
-/// x += v dt and the free rotation over dt, for every clump that is not fixed.
-void drift(const Executor& exec, ClumpStore& clumps, double dt);
 
 /// Element positions from their clumps: x = X + R b; and their records.
 void place_elements(const Executor& exec, const ClumpStore& clumps, ElementStore& elements);

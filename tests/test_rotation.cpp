@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <memory>
 #include <numbers>
 #include <random>
 #include <vector>
@@ -215,6 +216,57 @@ TEST(Rotation, WorldFrameCayleyStepIsTheBodyFrameStep) {
     const double angle = q.angularDistance(world);
     EXPECT_NEAR(angle, 2.0 * std::atan(0.5 * omega.norm() * kDt), 1e-12) << "case " << k;
   }
+}
+
+}  // namespace
+}  // namespace regolith::test
+
+namespace regolith::test {
+namespace {
+
+// A sphere centred on its clump keeps the orientation it was given
+// (centred_sphere in engine/integrator.hpp): the step does not integrate it,
+// because nothing reads it. Shown here: spinning spheres that meet obliquely
+// and roll on a floor under gravity follow bitwise the same paths whatever
+// orientations they start in, and each keeps its own.
+TEST(Rotation, CentredSpheresMoveTheSameWhateverTheirOrientation) {
+  const auto run = [](bool tilted) {
+    SimulationParams p = quiet_params(kDt, table3_contact());
+    p.gravity = Vec3(0.0, 0.0, -9.81);
+    auto q = std::make_unique<QuietSimulation>(p);
+    Simulation& sim = q->sim;
+    const double r = 4e-5;
+    const TemplateId t = sim.add_template(ClumpTemplate::sphere(r, kDensity));
+    sim.add_wall(plane_wall("floor", Vec3::Zero(), Vec3::UnitZ()));
+    const std::array<ClumpInit, 3> starts{
+        at(Vec3(0.0, 0.0, 1.001 * r), Vec3(0.02, 0.0, 0.0), Vec3(0.0, 900.0, 0.0)),
+        at(Vec3(2.6 * r, 0.4 * r, 1.3 * r), Vec3(-0.02, 0.0, -0.01), Vec3(300.0, -200.0, 500.0)),
+        at(Vec3(-2.4 * r, -0.3 * r, 1.002 * r), Vec3(0.01, 0.005, 0.0))};
+    for (std::size_t k = 0; k < starts.size(); ++k) {
+      ClumpInit init = starts[k];
+      if (tilted) init.orientation = Quat(Eigen::AngleAxisd(0.5 + k, Vec3(1.0, -2.0, 0.7 + k).normalized()));
+      sim.add_clump(t, init);
+    }
+    sim.initialize();
+    sim.step(20000);
+    return q;
+  };
+  const auto plain = run(false);
+  const auto tilted = run(true);
+  const ClumpStore& a = plain->sim.clumps();
+  const ClumpStore& b = tilted->sim.clumps();
+  ASSERT_GT(plain->sim.rebuilds(), 0u);
+  for (std::size_t c = 0; c < a.size(); ++c) {
+    EXPECT_EQ(a.position[c], b.position[c]) << "clump " << c;
+    EXPECT_EQ(a.velocity[c], b.velocity[c]) << "clump " << c;
+    EXPECT_EQ(a.angular_velocity[c], b.angular_velocity[c]) << "clump " << c;
+    EXPECT_GT(a.angular_velocity[c].norm(), 1.0) << "clump " << c << " should be turning";
+    EXPECT_EQ(a.orientation[c].coeffs(), Quat::Identity().coeffs()) << "clump " << c;
+    const Quat given(Eigen::AngleAxisd(0.5 + c, Vec3(1.0, -2.0, 0.7 + c).normalized()));
+    EXPECT_EQ(b.orientation[c].coeffs(), given.normalized().coeffs()) << "clump " << c;
+  }
+  EXPECT_EQ(plain->sim.elements().force, tilted->sim.elements().force);
+  EXPECT_EQ(plain->sim.elements().torque, tilted->sim.elements().torque);
 }
 
 }  // namespace
