@@ -13,6 +13,11 @@ set_tests_properties(segmentation_validation PROPERTIES LABELS validation TIMEOU
 add_executable(regolith_peers peers_main.cpp columns.cpp beds.cpp liggghts_multisphere.cpp)
 target_link_libraries(regolith_peers PRIVATE regolith_engine regolith_warnings)
 
+# A plain step of B1 written for lone spheres alone, timed beside the engine's
+# on the same specimen (docs/benchmarks.md, "A plain loop beside the engine").
+add_executable(regolith_floor floor_main.cpp columns.cpp beds.cpp)
+target_link_libraries(regolith_floor PRIVATE regolith_engine regolith_warnings)
+
 # Benchmark smoke run (CI, label bench): every benchmark on its smallest case and
 # the peer runner, on specimens settled for 2 ms only (REGOLITH_BENCH_QUICK), so
 # it checks that they run, not what they measure.
@@ -21,6 +26,8 @@ add_test(NAME bench_smoke
 add_test(NAME bench_peers_smoke COMMAND regolith_peers run --kind spheres --elements 3000 --phase flowing --steps 20
                                         --threads 2)
 add_test(NAME bench_peers_restitution COMMAND regolith_peers restitution)
+# The plain step runs and does the engine's physics (it fails if the kinetic energies or contacts disagree).
+add_test(NAME bench_floor_smoke COMMAND regolith_floor --elements 3000 --steps 16)
 # The LAMMPS files of the clump column (B2) and a check of their consistency.
 add_test(NAME bench_peers_lammps_files
          COMMAND sh -c "$<TARGET_FILE:regolith_peers> specimen --kind clumps10 --elements 3000 --lammps B2.data \
@@ -32,7 +39,7 @@ add_test(NAME bench_peers_liggghts_templates
                         ${CMAKE_CURRENT_SOURCE_DIR}/check_liggghts_templates.py B2m.data B2m.rigid B2-multisphere")
 # --skin reaches the engine, changes the candidate pairs and no bit (compare-peers.sh's SKIN).
 add_test(NAME bench_peers_skin COMMAND python3 ${CMAKE_CURRENT_SOURCE_DIR}/check_skin.py $<TARGET_FILE:regolith_peers>)
-set_tests_properties(bench_smoke bench_peers_smoke bench_peers_restitution bench_peers_lammps_files
+set_tests_properties(bench_smoke bench_peers_smoke bench_peers_restitution bench_floor_smoke bench_peers_lammps_files
                      bench_peers_liggghts_templates bench_peers_skin
                      PROPERTIES LABELS bench ENVIRONMENT REGOLITH_BENCH_QUICK=1 TIMEOUT 600
                                 WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
