@@ -80,6 +80,71 @@ void fill_element_records(const Executor& exec, const ClumpStore& clumps, Elemen
                 [&](std::size_t e) { write_element_record(elements, e, clumps, elements.owner[e]); });
 }
 
+namespace {
+
+/// The arrays a centred sphere's kick, drift and placement touch, read once per
+/// call: through the stores' vectors the compiler reloads every array's
+/// address at every clump (a store of a byte may alias anything) and works out
+/// twice per clump whether the elements keep records.
+struct SphereArrays {
+  Vec3* position;
+  Vec3* velocity;
+  Vec3* angular_velocity;
+  const Vec3* force;
+  const Vec3* torque;
+  const double* mass;
+  const Vec3* inertia;
+  const std::uint8_t* fixed;
+  const ElementId* first_element;
+  const std::uint32_t* element_count;
+  const Vec3* body_offset;
+  Vec3* element_position;
+  const double* radius;
+  ElementRecord* record;  // null where the elements keep none
+  const Vec3* reference;
+
+  SphereArrays(ClumpStore& c, ElementStore& e, std::span<const Vec3> ref)
+      : position(c.position.data()),
+        velocity(c.velocity.data()),
+        angular_velocity(c.angular_velocity.data()),
+        force(c.force.data()),
+        torque(c.torque.data()),
+        mass(c.mass.data()),
+        inertia(c.inertia.data()),
+        fixed(c.fixed.data()),
+        first_element(c.first_element.data()),
+        element_count(c.element_count.data()),
+        body_offset(e.body_offset.data()),
+        element_position(e.position.data()),
+        radius(e.radius.data()),
+        record(keeps_records(e) ? e.record.data() : nullptr),
+        reference(ref.data()) {}
+};
+
+/// kick_drift_place_clump for a free centred sphere, with the same operations
+/// in the same order (so the same bits); false, and nothing done, for any other clump.
+inline bool kick_drift_place_sphere(const SphereArrays& a, std::size_t c, const Vec3& gravity, double h, double dt,
+                                    double& moved2) {
+  const ElementId e = a.first_element[c];
+  if (a.fixed[c] || a.element_count[c] != 1 || !isotropic(a.inertia[c]) || !a.body_offset[e].isZero()) return false;
+  const Vec3 v = a.velocity[c] + (a.force[c] / a.mass[c] + gravity) * h;
+  const Vec3 w = a.angular_velocity[c] + a.torque[c] * (h / a.inertia[c].x());
+  const Vec3 x = a.position[c] + v * dt;
+  a.velocity[c] = v;
+  a.angular_velocity[c] = w;
+  a.position[c] = x;
+  a.element_position[e] = x;
+  if (a.record != nullptr) {
+    const Vec3 arm = x - x;  // the element's centre minus the clump's
+    a.record[e] = {x.x(), x.y(), x.z(), a.radius[e], v.x(),   v.y(),  v.z(),
+                   w.x(), w.y(), w.z(), arm.x(),     arm.y(), arm.z()};
+  }
+  moved2 = (x - a.reference[e]).squaredNorm();
+  return true;
+}
+
+}  // namespace
+
 ListStaleness kick_drift_place(const Executor& exec, ClumpStore& clumps, ElementStore& elements, const Vec3& gravity,
                                double h, double dt, std::span<const Vec3> reference, std::span<const double> margin,
                                const DriftLimits& limits) {
@@ -90,6 +155,7 @@ ListStaleness kick_drift_place(const Executor& exec, ClumpStore& clumps, Element
     return ListStaleness{moved - margin[c], -std::numeric_limits<double>::infinity(), moved - 2.0 * margin[c],
                          std::max((limits.lo - x).maxCoeff(), (x - limits.hi).maxCoeff())};
   };
+  const SphereArrays spheres(clumps, elements, reference);
   // Terms are groups of kRotationLanes clumps: the free rotations of a group's
   // bodies with unequal moments are solved side by side, with the arithmetic of
   // kick_drift_place_clump for each.
@@ -104,6 +170,11 @@ ListStaleness kick_drift_place(const Executor& exec, ClumpStore& clumps, Element
         std::array<Vec3, kRotationLanes> body_l, inverse_inertia;
         std::size_t lanes = 0;
         for (std::size_t c = begin; c < end; ++c) {
+          double sphere_moved2 = 0.0;
+          if (kick_drift_place_sphere(spheres, c, gravity, h, dt, sphere_moved2)) {
+            out = ListStaleness::merge(out, staleness(c, sphere_moved2));
+            continue;
+          }
           if (clumps.fixed[c] || isotropic(clumps.inertia[c])) {
             out = ListStaleness::merge(
                 out, staleness(c, kick_drift_place_clump(clumps, c, elements, gravity, h, dt, reference)));
