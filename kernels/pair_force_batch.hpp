@@ -18,6 +18,9 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
 
 namespace regolith {
 
@@ -138,6 +141,50 @@ inline void gather_lane_motion(PairBatch& b, std::size_t n, const BodyView& view
   }
 }
 
+/// Lanes [k, k + 4)'s arms, velocities and angular velocities from the records
+/// of their first (ri) or second (rj) elements, as gather_lane_motion copies
+/// them. A record's velocity, angular velocity and arm lie in its second and
+/// third quarters, so each is four loads of four doubles, transposed in
+/// registers and stored as four lanes: about a quarter of the instructions of
+/// copying the 18 values one by one, the bulk of the batched pass's gathers
+/// (docs/benchmark-history.md, twenty-seventh round). Copies only: the same bits.
+inline void gather_four_lanes_motion(PairBatch& b, std::size_t k, const ElementRecord* const (&ri)[4],
+                                     const ElementRecord* const (&rj)[4]) {
+#if defined(__AVX2__)
+  const auto side = [k](const ElementRecord* const(&r)[4], double* vx, double* vy, double* vz, double* wx, double* wy,
+                        double* wz, double* ax, double* ay, double* az) {
+    const auto transpose_store = [k](int quarter, const ElementRecord* const(&rec)[4], double* c0, double* c1,
+                                     double* c2, double* c3) {
+      const __m256d r0 = _mm256_load_pd(&rec[0]->x + 4 * quarter), r1 = _mm256_load_pd(&rec[1]->x + 4 * quarter);
+      const __m256d r2 = _mm256_load_pd(&rec[2]->x + 4 * quarter), r3 = _mm256_load_pd(&rec[3]->x + 4 * quarter);
+      const __m256d lo01 = _mm256_unpacklo_pd(r0, r1), hi01 = _mm256_unpackhi_pd(r0, r1);
+      const __m256d lo23 = _mm256_unpacklo_pd(r2, r3), hi23 = _mm256_unpackhi_pd(r2, r3);
+      _mm256_store_pd(c0 + k, _mm256_permute2f128_pd(lo01, lo23, 0x20));
+      _mm256_store_pd(c1 + k, _mm256_permute2f128_pd(hi01, hi23, 0x20));
+      _mm256_store_pd(c2 + k, _mm256_permute2f128_pd(lo01, lo23, 0x31));
+      _mm256_store_pd(c3 + k, _mm256_permute2f128_pd(hi01, hi23, 0x31));
+    };
+    transpose_store(1, r, vx, vy, vz, wx);
+    transpose_store(2, r, wy, wz, ax, ay);
+    for (std::size_t m = 0; m < 4; ++m) az[k + m] = r[m]->az;
+  };
+  side(ri, b.vix, b.viy, b.viz, b.wix, b.wiy, b.wiz, b.aix, b.aiy, b.aiz);
+  side(rj, b.vjx, b.vjy, b.vjz, b.wjx, b.wjy, b.wjz, b.ajx, b.ajy, b.ajz);
+#else
+  for (std::size_t m = 0; m < 4; ++m) {
+    const ElementRecord& ei = *ri[m];
+    const ElementRecord& ej = *rj[m];
+    const std::size_t n = k + m;
+    b.aix[n] = ei.ax, b.aiy[n] = ei.ay, b.aiz[n] = ei.az;
+    b.ajx[n] = ej.ax, b.ajy[n] = ej.ay, b.ajz[n] = ej.az;
+    b.vix[n] = ei.vx, b.viy[n] = ei.vy, b.viz[n] = ei.vz;
+    b.vjx[n] = ej.vx, b.vjy[n] = ej.vy, b.vjz[n] = ej.vz;
+    b.wix[n] = ei.wx, b.wiy[n] = ei.wy, b.wiz[n] = ei.wz;
+    b.wjx[n] = ej.wx, b.wjy[n] = ej.wy, b.wjz[n] = ej.wz;
+  }
+#endif
+}
+
 /// The rows of clumps [begin, end) in batches, for the clump row sums only (the
 /// element sums go through the pair-by-pair pass). kRecords: the elements'
 /// state is read from body.element_record, which must be current; otherwise
@@ -216,10 +263,27 @@ template <class Model, bool kRecords>
           release(p);
         n += touching ? 1 : 0;
       }
+      // The counted lanes' geometry and springs one by one, their motion four
+      // lanes at a time (the last few one by one).
+      const std::size_t whole = n - n % 4;
       for (std::size_t k = 0; k < n; ++k) {
         const ContactId q = b.pair[k];
         const ElementId i = first[q], j = second[q];
-        fill_lane(k, q, i, j, pair_reach(view.element_record[i], view.element_record[j], image_shift[q], period));
+        const PairReach r = pair_reach(view.element_record[i], view.element_record[j], image_shift[q], period);
+        b.dx[k] = r.d.x(), b.dy[k] = r.d.y(), b.dz[k] = r.d.z(), b.dist2[k] = r.dist2;
+        b.ri[k] = r.ri, b.rj[k] = r.rj;
+        const Vec3& s = spring[q];
+        b.sx[k] = s.x(), b.sy[k] = s.y(), b.sz[k] = s.z();
+        if (k >= whole) gather_lane_motion<kRecords>(b, k, view, i, j, r.xi);
+      }
+      for (std::size_t k = 0; k < whole; k += 4) {
+        const ElementRecord* const ri[4] = {
+            &view.element_record[first[b.pair[k]]], &view.element_record[first[b.pair[k + 1]]],
+            &view.element_record[first[b.pair[k + 2]]], &view.element_record[first[b.pair[k + 3]]]};
+        const ElementRecord* const rj[4] = {
+            &view.element_record[second[b.pair[k]]], &view.element_record[second[b.pair[k + 1]]],
+            &view.element_record[second[b.pair[k + 2]]], &view.element_record[second[b.pair[k + 3]]]};
+        gather_four_lanes_motion(b, k, ri, rj);
       }
     } else {
       // Beds of clumps: four candidates in five are apart, and the branch
