@@ -109,20 +109,24 @@ inline void evaluate_batch(PairBatch& b, std::size_t n, const typename Model::Pa
   }
 }
 
+/// Lane n's arms, velocities and angular velocities from the records of its
+/// two elements, value by value.
+inline void copy_record_motion(PairBatch& b, std::size_t n, const ElementRecord& ei, const ElementRecord& ej) {
+  b.aix[n] = ei.ax, b.aiy[n] = ei.ay, b.aiz[n] = ei.az;
+  b.ajx[n] = ej.ax, b.ajy[n] = ej.ay, b.ajz[n] = ej.az;
+  b.vix[n] = ei.vx, b.viy[n] = ei.vy, b.viz[n] = ei.vz;
+  b.vjx[n] = ej.vx, b.vjy[n] = ej.vy, b.vjz[n] = ej.vz;
+  b.wix[n] = ei.wx, b.wiy[n] = ei.wy, b.wiz[n] = ei.wz;
+  b.wjx[n] = ej.wx, b.wjy[n] = ej.wy, b.wjz[n] = ej.wz;
+}
+
 /// Lane n's arms, velocities and angular velocities for elements i and j (xi:
 /// i's centre), from the elements' records or from the element and clump arrays.
 template <bool kRecords>
 inline void gather_lane_motion(PairBatch& b, std::size_t n, const BodyView& view, ElementId i, ElementId j,
                                const Vec3& xi) {
   if constexpr (kRecords) {
-    const ElementRecord& ei = view.element_record[i];
-    const ElementRecord& ej = view.element_record[j];
-    b.aix[n] = ei.ax, b.aiy[n] = ei.ay, b.aiz[n] = ei.az;
-    b.ajx[n] = ej.ax, b.ajy[n] = ej.ay, b.ajz[n] = ej.az;
-    b.vix[n] = ei.vx, b.viy[n] = ei.vy, b.viz[n] = ei.vz;
-    b.vjx[n] = ej.vx, b.vjy[n] = ej.vy, b.vjz[n] = ej.vz;
-    b.wix[n] = ei.wx, b.wiy[n] = ei.wy, b.wiz[n] = ei.wz;
-    b.wjx[n] = ej.wx, b.wjy[n] = ej.wy, b.wjz[n] = ej.wz;
+    copy_record_motion(b, n, view.element_record[i], view.element_record[j]);
   } else {
     const ClumpId ci = view.element_owner[i];
     const ClumpId cj = view.element_owner[j];
@@ -171,17 +175,7 @@ inline void gather_four_lanes_motion(PairBatch& b, std::size_t k, const ElementR
   side(ri, b.vix, b.viy, b.viz, b.wix, b.wiy, b.wiz, b.aix, b.aiy, b.aiz);
   side(rj, b.vjx, b.vjy, b.vjz, b.wjx, b.wjy, b.wjz, b.ajx, b.ajy, b.ajz);
 #else
-  for (std::size_t m = 0; m < 4; ++m) {
-    const ElementRecord& ei = *ri[m];
-    const ElementRecord& ej = *rj[m];
-    const std::size_t n = k + m;
-    b.aix[n] = ei.ax, b.aiy[n] = ei.ay, b.aiz[n] = ei.az;
-    b.ajx[n] = ej.ax, b.ajy[n] = ej.ay, b.ajz[n] = ej.az;
-    b.vix[n] = ei.vx, b.viy[n] = ei.vy, b.viz[n] = ei.vz;
-    b.vjx[n] = ej.vx, b.vjy[n] = ej.vy, b.vjz[n] = ej.vz;
-    b.wix[n] = ei.wx, b.wiy[n] = ei.wy, b.wiz[n] = ei.wz;
-    b.wjx[n] = ej.wx, b.wjy[n] = ej.wy, b.wjz[n] = ej.wz;
-  }
+  for (std::size_t m = 0; m < 4; ++m) copy_record_motion(b, k + m, *ri[m], *rj[m]);
 #endif
 }
 
