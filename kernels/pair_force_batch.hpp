@@ -155,12 +155,19 @@ inline void gather_lane_motion(PairBatch& b, std::size_t n, const BodyView& view
 inline void gather_four_lanes_motion(PairBatch& b, std::size_t k, const ElementRecord* const (&ri)[4],
                                      const ElementRecord* const (&rj)[4]) {
 #if defined(__AVX2__)
+  // The quarters read below: 32-byte aligned, velocity to angular velocity's x
+  // in the second, the rest of the angular velocity and the arm's x and y in the third.
+  static_assert(alignof(ElementRecord) % 32 == 0 && offsetof(ElementRecord, vx) == 32 &&
+                offsetof(ElementRecord, wx) == 56 && offsetof(ElementRecord, wy) == 64 &&
+                offsetof(ElementRecord, ay) == 88 && offsetof(ElementRecord, az) == 96);
   const auto side = [k](const ElementRecord* const(&r)[4], double* vx, double* vy, double* vz, double* wx, double* wy,
                         double* wz, double* ax, double* ay, double* az) {
     const auto transpose_store = [k](int quarter, const ElementRecord* const(&rec)[4], double* c0, double* c1,
                                      double* c2, double* c3) {
-      const __m256d r0 = _mm256_load_pd(&rec[0]->x + 4 * quarter), r1 = _mm256_load_pd(&rec[1]->x + 4 * quarter);
-      const __m256d r2 = _mm256_load_pd(&rec[2]->x + 4 * quarter), r3 = _mm256_load_pd(&rec[3]->x + 4 * quarter);
+      const auto load = [quarter](const ElementRecord* e) {
+        return _mm256_load_pd(reinterpret_cast<const double*>(e) + 4 * quarter);
+      };
+      const __m256d r0 = load(rec[0]), r1 = load(rec[1]), r2 = load(rec[2]), r3 = load(rec[3]);
       const __m256d lo01 = _mm256_unpacklo_pd(r0, r1), hi01 = _mm256_unpackhi_pd(r0, r1);
       const __m256d lo23 = _mm256_unpacklo_pd(r2, r3), hi23 = _mm256_unpackhi_pd(r2, r3);
       _mm256_store_pd(c0 + k, _mm256_permute2f128_pd(lo01, lo23, 0x20));
@@ -224,13 +231,17 @@ template <class Model, bool kRecords>
     torque_on_second[p].setZero();
   };
   // Lane n's inputs: pair p of elements i and j, whose reach is r.
-  const auto fill_lane = [&](std::size_t n, std::size_t p, ElementId i, ElementId j, const PairReach& r) {
+  // Lane n's inputs but the elements' motion: pair p, whose reach is r.
+  const auto fill_geometry = [&](std::size_t n, std::size_t p, const PairReach& r) {
     b.pair[n] = static_cast<ContactId>(p);
     b.dx[n] = r.d.x(), b.dy[n] = r.d.y(), b.dz[n] = r.d.z(), b.dist2[n] = r.dist2;
     b.ri[n] = r.ri, b.rj[n] = r.rj;
-    gather_lane_motion<kRecords>(b, n, view, i, j, r.xi);
     const Vec3& s = spring[p];
     b.sx[n] = s.x(), b.sy[n] = s.y(), b.sz[n] = s.z();
+  };
+  const auto fill_lane = [&](std::size_t n, std::size_t p, ElementId i, ElementId j, const PairReach& r) {
+    fill_geometry(n, p, r);
+    gather_lane_motion<kRecords>(b, n, view, i, j, r.xi);
   };
   std::size_t p = row_start[clumps.first_element[begin]];
   while (p < pairs_end) {
@@ -264,10 +275,7 @@ template <class Model, bool kRecords>
         const ContactId q = b.pair[k];
         const ElementId i = first[q], j = second[q];
         const PairReach r = pair_reach(view.element_record[i], view.element_record[j], image_shift[q], period);
-        b.dx[k] = r.d.x(), b.dy[k] = r.d.y(), b.dz[k] = r.d.z(), b.dist2[k] = r.dist2;
-        b.ri[k] = r.ri, b.rj[k] = r.rj;
-        const Vec3& s = spring[q];
-        b.sx[k] = s.x(), b.sy[k] = s.y(), b.sz[k] = s.z();
+        fill_geometry(k, q, r);
         if (k >= whole) gather_lane_motion<kRecords>(b, k, view, i, j, r.xi);
       }
       for (std::size_t k = 0; k < whole; k += 4) {
