@@ -4,8 +4,8 @@
 // lower bound (it is the loop one writes first): one thread, forces added
 // straight into each sphere in list order (the sums' order then depends on the
 // list, so a second thread would need atomics or colouring and would give
-// other bits), no slots, no records, no clumps, no orientations, three plane
-// walls, and the engine's own contact list kept for the whole run (it stops
+// other bits), no slots, no records, no clumps, no orientations, plane walls
+// (three settled, two flowing), and the engine's own contact list kept for the whole run (it stops
 // with an error if a sphere moves far enough for the list to miss a pair).
 // The law is the engine's (linear_spring_dashpot_lane), so the work per
 // contact is the same. It prints both kinetic energies and contact counts
@@ -96,7 +96,7 @@ FloorBed floor_bed_of(const Simulation& sim) {
     floor_wall[k] = b.wall.size();
     b.wall.push_back({w.point.x(), w.point.z(), w.normal.x(), w.normal.z()});
   }
-  // The wall springs, from the engine's wall slots.
+  // The wall springs, from the engine's dense (wall-major) table of them.
   b.wall_spring.assign(3 * n * b.wall.size(), 0.0);
   const DynamicState state = sim.dynamic_state();
   const WallForces slots = sim.wall_forces();
@@ -104,7 +104,8 @@ FloorBed floor_bed_of(const Simulation& sim) {
     for (std::uint32_t s = slots.start[k]; s < slots.start[k + 1]; ++s)
       if (floor_wall[slots.wall[s]] != SIZE_MAX)
         for (int a = 0; a < 3; ++a)
-          b.wall_spring[3 * (k * b.wall.size() + floor_wall[slots.wall[s]]) + a] = state.wall_spring[s][a];
+          b.wall_spring[3 * (k * b.wall.size() + floor_wall[slots.wall[s]]) + a] =
+              state.wall_spring[slots.wall[s] * n + k][a];
   for (std::size_t k = 0; k < n; ++k) {
     b.x0.push_back(state.position_at_rebuild[k].x());
     b.y0.push_back(state.position_at_rebuild[k].y());

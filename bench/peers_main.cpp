@@ -9,6 +9,7 @@
 //   regolith_peers restitution [--speed 0.01]
 #include "bench/columns.hpp"
 #include "bench/liggghts_multisphere.hpp"
+#include "engine/integrator.hpp"
 
 #include <chrono>
 #include <cstdint>
@@ -17,6 +18,7 @@
 #include <map>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace regolith::bench {
 namespace {
@@ -51,6 +53,9 @@ ColumnSpec spec_of(const Options& o) {
 
 // FNV-1a over the bits of the clumps' dynamic state and the element forces: equal
 // hashes for 1 and 2 threads (or two versions of the engine) mean bitwise equal runs.
+// A centred sphere's orientation is left out: the engine keeps the one it was
+// given (centred_sphere), which for a cached specimen depends on the engine that
+// settled it.
 std::uint64_t state_hash(const Simulation& sim) {
   std::uint64_t h = 1469598103934665603ull;
   auto mix = [&](const auto& v) {
@@ -60,7 +65,10 @@ std::uint64_t state_hash(const Simulation& sim) {
   mix(sim.clumps().position);
   mix(sim.clumps().velocity);
   mix(sim.clumps().angular_velocity);
-  mix(sim.clumps().orientation);
+  std::vector<Quat> turned;
+  for (std::size_t c = 0; c < sim.clumps().size(); ++c)
+    if (!centred_sphere(sim.clumps(), c, sim.elements())) turned.push_back(sim.clumps().orientation[c]);
+  mix(turned);
   mix(sim.elements().force);
   mix(sim.elements().torque);
   return h;

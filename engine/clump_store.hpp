@@ -1,7 +1,7 @@
 // Structure-of-arrays store of clumps (rigid bodies). A single sphere is a
 // one-element clump and goes through the same code path, except that a sphere
 // centred on its clump's centre keeps the orientation it was given
-// (centred_sphere in engine/integrator.hpp): nothing depends on it.
+// (centred_sphere in engine/integrator.hpp): no force or motion depends on it.
 #pragma once
 
 #include "engine/memory_use.hpp"

@@ -130,12 +130,13 @@ inline void drift_clump(ClumpStore& clumps, std::size_t c, double dt) {
 /// Whether the store keeps element records (one per element).
 inline bool keeps_records(const ElementStore& elements) { return elements.record.size() == elements.position.size(); }
 
-/// Whether clump c is a single sphere centred on its centre of mass: nothing
-/// about it depends on its orientation (its element sits at its centre, its
+/// Whether clump c is a single sphere centred on its centre of mass: no force
+/// or motion depends on its orientation (its element sits at its centre, its
 /// moments are equal, and a sphere's contacts see only its centre, radius,
 /// velocity and angular velocity), so the step leaves that orientation as it
-/// was set. Its update was 5 of B1's 100-110 ns per element-step
-/// (docs/benchmark-history.md, twenty-seventh round).
+/// was set; Simulation's kinetic energy and angular momentum of a body with
+/// equal moments do without it. Turning it was 3-5 of B1's 100-110 ns per
+/// element-step (docs/benchmark-history.md, twenty-seventh round).
 inline bool centred_sphere(const ClumpStore& clumps, std::size_t c, const ElementStore& elements) {
   return clumps.element_count[c] == 1 && elements.body_offset[clumps.first_element[c]].isZero();
 }

@@ -453,14 +453,20 @@ double Simulation::translational_kinetic_energy(ClumpId c) const {
   return 0.5 * clumps_.mass[c] * clumps_.velocity[c].squaredNorm();
 }
 
+// A body with equal moments needs no orientation for either: a centred
+// sphere's is not kept up to date (centred_sphere, engine/integrator.hpp).
 double Simulation::rotational_kinetic_energy(ClumpId c) const {
+  const Vec3& inertia = clumps_.inertia[c];
+  if (isotropic(inertia)) return 0.5 * inertia.x() * clumps_.angular_velocity[c].squaredNorm();
   const Vec3 w_body = clumps_.orientation[c].conjugate() * clumps_.angular_velocity[c];
-  return 0.5 * w_body.dot(clumps_.inertia[c].cwiseProduct(w_body));
+  return 0.5 * w_body.dot(inertia.cwiseProduct(w_body));
 }
 
 Vec3 Simulation::angular_momentum(ClumpId c) const {
+  const Vec3& inertia = clumps_.inertia[c];
+  if (isotropic(inertia)) return inertia.x() * clumps_.angular_velocity[c];
   const Vec3 w_body = clumps_.orientation[c].conjugate() * clumps_.angular_velocity[c];
-  return clumps_.orientation[c] * clumps_.inertia[c].cwiseProduct(w_body);
+  return clumps_.orientation[c] * inertia.cwiseProduct(w_body);
 }
 
 double Simulation::kinetic_energy() const {

@@ -36,8 +36,10 @@ namespace regolith {
 /// change. Revision 7: bodies with unequal moments rotate by products with the
 /// reciprocals of their moments instead of quotients by them. Revision 8: pair
 /// torques are taken about the clumps' centres of mass and summed per clump,
-/// not per element first.
-inline constexpr int kResultsRevision = 8;
+/// not per element first. Revision 9: a sphere centred on its clump keeps the
+/// orientation it was given, and the kinetic energy and angular momentum of a
+/// body with equal moments are taken without its orientation.
+inline constexpr int kResultsRevision = 9;
 
 struct ListStaleness;
 

@@ -162,11 +162,10 @@ inline void gather_four_lanes_motion(PairBatch& b, std::size_t k, const ElementR
                 offsetof(ElementRecord, ay) == 88 && offsetof(ElementRecord, az) == 96);
   const auto side = [k](const ElementRecord* const(&r)[4], double* vx, double* vy, double* vz, double* wx, double* wy,
                         double* wz, double* ax, double* ay, double* az) {
-    const auto transpose_store = [k](int quarter, const ElementRecord* const(&rec)[4], double* c0, double* c1,
-                                     double* c2, double* c3) {
-      const auto load = [quarter](const ElementRecord* e) {
-        return _mm256_load_pd(reinterpret_cast<const double*>(e) + 4 * quarter);
-      };
+    // The four doubles from member `from` on, of each of the four records, as four lanes of c0 ... c3.
+    const auto transpose_store = [k](double ElementRecord::*from, const ElementRecord* const(&rec)[4], double* c0,
+                                     double* c1, double* c2, double* c3) {
+      const auto load = [from](const ElementRecord* e) { return _mm256_load_pd(&(e->*from)); };
       const __m256d r0 = load(rec[0]), r1 = load(rec[1]), r2 = load(rec[2]), r3 = load(rec[3]);
       const __m256d lo01 = _mm256_unpacklo_pd(r0, r1), hi01 = _mm256_unpackhi_pd(r0, r1);
       const __m256d lo23 = _mm256_unpacklo_pd(r2, r3), hi23 = _mm256_unpackhi_pd(r2, r3);
@@ -175,8 +174,8 @@ inline void gather_four_lanes_motion(PairBatch& b, std::size_t k, const ElementR
       _mm256_store_pd(c2 + k, _mm256_permute2f128_pd(lo01, lo23, 0x31));
       _mm256_store_pd(c3 + k, _mm256_permute2f128_pd(hi01, hi23, 0x31));
     };
-    transpose_store(1, r, vx, vy, vz, wx);
-    transpose_store(2, r, wy, wz, ax, ay);
+    transpose_store(&ElementRecord::vx, r, vx, vy, vz, wx);
+    transpose_store(&ElementRecord::wy, r, wy, wz, ax, ay);
     for (std::size_t m = 0; m < 4; ++m) az[k + m] = r[m]->az;
   };
   side(ri, b.vix, b.viy, b.viz, b.wix, b.wiy, b.wiz, b.aix, b.aiy, b.aiz);

@@ -174,6 +174,9 @@ TEST(Rotation, ClumpsRotatedSideBySideMatchOneAtATimeBitwise) {
       elements.torque.push_back(Vec3::Zero());
     }
   }
+  // Records kept, as in a bed of spheres: the free spheres take a loop of their own
+  // (kick_drift_place_sphere), which must write what the general path writes.
+  elements.record.resize(elements.size());
   const std::vector<Vec3> reference(elements.position.size(), Vec3(1e-4, 0.0, 0.0));
   const std::vector<double> margin(clumps.size(), 1e-6);
   const Vec3 gravity(0.0, 0.0, -9.81);
@@ -195,6 +198,13 @@ TEST(Rotation, ClumpsRotatedSideBySideMatchOneAtATimeBitwise) {
       EXPECT_EQ(grouped_clumps.position[c], one_clumps.position[c]) << "clump " << c;
     }
     EXPECT_EQ(grouped_elements.position, one_elements.position);
+    for (std::size_t e = 0; e < elements.size(); ++e) {
+      const ElementRecord& a = grouped_elements.record[e];
+      const ElementRecord& b = one_elements.record[e];
+      const std::array<double, 13> x{a.x, a.y, a.z, a.radius, a.vx, a.vy, a.vz, a.wx, a.wy, a.wz, a.ax, a.ay, a.az};
+      const std::array<double, 13> y{b.x, b.y, b.z, b.radius, b.vx, b.vy, b.vz, b.wx, b.wy, b.wz, b.ax, b.ay, b.az};
+      EXPECT_EQ(x, y) << "element " << e;
+    }
     // Not trivially equal: the clumps did rotate.
     EXPECT_NE(grouped_clumps.orientation[0].coeffs(), clumps.orientation[0].coeffs());
   }
