@@ -5,8 +5,9 @@
 // straight into each sphere in list order (the sums' order then depends on the
 // list, so a second thread would need atomics or colouring and would give
 // other bits), no slots, no records, no clumps, no orientations, plane walls
-// (three settled, two flowing), and the engine's own contact list kept for the whole run (it stops
-// with an error if a sphere moves far enough for the list to miss a pair).
+// (three settled, two flowing), and the engine's own contact list kept for
+// the whole run (it stops with an error if a sphere moves far enough for the
+// list to miss a pair).
 // The law is the engine's (linear_spring_dashpot_lane), so the work per
 // contact is the same. It prints both kinetic energies and contact counts
 // after the same steps, and exits 1 if they disagree: the two must have done
