@@ -100,13 +100,11 @@ FloorBed floor_bed_of(const Simulation& sim) {
   // The wall springs, from the engine's dense (wall-major) table of them.
   b.wall_spring.assign(3 * n * b.wall.size(), 0.0);
   const DynamicState state = sim.dynamic_state();
-  const WallForces slots = sim.wall_forces();
-  for (std::size_t k = 0; k < n; ++k)
-    for (std::uint32_t s = slots.start[k]; s < slots.start[k + 1]; ++s)
-      if (floor_wall[slots.wall[s]] != SIZE_MAX)
+  for (std::size_t w = 0; w < floor_wall.size(); ++w)
+    if (floor_wall[w] != SIZE_MAX)
+      for (std::size_t k = 0; k < n; ++k)
         for (int a = 0; a < 3; ++a)
-          b.wall_spring[3 * (k * b.wall.size() + floor_wall[slots.wall[s]]) + a] =
-              state.wall_spring[slots.wall[s] * n + k][a];
+          b.wall_spring[3 * (k * b.wall.size() + floor_wall[w]) + a] = state.wall_spring[w * n + k][a];
   for (std::size_t k = 0; k < n; ++k) {
     b.x0.push_back(state.position_at_rebuild[k].x());
     b.y0.push_back(state.position_at_rebuild[k].y());

@@ -126,7 +126,7 @@ struct SphereArrays {
 inline bool kick_drift_place_sphere(const SphereArrays& a, std::size_t c, const Vec3& gravity, double h, double dt,
                                     double& moved2) {
   const ElementId e = a.first_element[c];
-  if (a.fixed[c] || a.element_count[c] != 1 || !isotropic(a.inertia[c]) || !a.body_offset[e].isZero()) return false;
+  if (a.fixed[c] || !centred_sphere(a.element_count[c], a.body_offset[e]) || !isotropic(a.inertia[c])) return false;
   const Vec3 v = a.velocity[c] + (a.force[c] / a.mass[c] + gravity) * h;
   const Vec3 w = a.angular_velocity[c] + a.torque[c] * (h / a.inertia[c].x());
   const Vec3 x = a.position[c] + v * dt;

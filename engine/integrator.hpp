@@ -137,8 +137,11 @@ inline bool keeps_records(const ElementStore& elements) { return elements.record
 /// was set; Simulation's kinetic energy and angular momentum of a body with
 /// equal moments do without it. Turning it was 3-5 of B1's 100-110 ns per
 /// element-step (docs/benchmark-history.md, twenty-seventh round).
+inline bool centred_sphere(std::uint32_t element_count, const Vec3& first_body_offset) {
+  return element_count == 1 && first_body_offset.isZero();
+}
 inline bool centred_sphere(const ClumpStore& clumps, std::size_t c, const ElementStore& elements) {
-  return clumps.element_count[c] == 1 && elements.body_offset[clumps.first_element[c]].isZero();
+  return centred_sphere(clumps.element_count[c], elements.body_offset[clumps.first_element[c]]);
 }
 
 /// Element e's record (ElementRecord) from its centre and its clump c.
